@@ -1,0 +1,233 @@
+//! Beacons: each drone broadcasts its (noisy) position, heading and state every beacon period;
+//! receivers keep the last one that reached them from each sender and forget it after the timeout.
+//!
+//! Nothing is stored per receiver: each sender keeps the beacons of the last `timeout + latency`,
+//! and what a receiver has heard is worked out on demand, a lost packet being a keyed random draw
+//! of (sender, receiver, beacon number). That keeps 1000 drones at O(N) memory.
+
+use crate::params::Params;
+use crate::rng::{gaussian_pair, uniform, Purpose, Streams};
+use glam::DVec3;
+use std::collections::VecDeque;
+
+/// One broadcast.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Beacon {
+    /// The sender's running beacon number.
+    pub seq: u64,
+    /// Physics step it was sent at.
+    pub sent_tick: u64,
+    /// Beaconed position, m (true position plus noise).
+    pub pos: DVec3,
+    /// Beaconed heading, rad.
+    pub heading: f64,
+    /// The sender has landed: it is no longer an obstacle.
+    pub landed: bool,
+}
+
+/// The shared radio channel.
+#[derive(Debug, Clone)]
+pub struct Channel {
+    histories: Vec<VecDeque<Beacon>>,
+    next_seq: Vec<u64>,
+    noise: Streams,
+    loss_streams: Streams,
+    loss: f64,
+    sigma: f64,
+    latency_ticks: u64,
+    timeout_ticks: u64,
+}
+
+impl Channel {
+    /// A silent channel for `n` drones.
+    pub fn new(n: usize, p: &Params, seed: u64) -> Self {
+        Channel {
+            histories: vec![VecDeque::new(); n],
+            next_seq: vec![0; n],
+            noise: Streams::new(seed, Purpose::Noise),
+            loss_streams: Streams::new(seed, Purpose::Loss),
+            loss: p.comms.loss,
+            sigma: p.comms.noise_sigma_m,
+            latency_ticks: p.latency_ticks(),
+            timeout_ticks: (p.comms.timeout_s / p.drone.physics_dt_s).round() as u64,
+        }
+    }
+
+    /// Takes new loss, noise, latency and timeout settings; beacons already sent stay as they are.
+    pub fn set_params(&mut self, p: &Params) {
+        self.loss = p.comms.loss;
+        self.sigma = p.comms.noise_sigma_m;
+        self.latency_ticks = p.latency_ticks();
+        self.timeout_ticks = (p.comms.timeout_s / p.drone.physics_dt_s).round() as u64;
+    }
+
+    /// Whether packets can be lost at all (when not, the newest delivered beacon is always heard).
+    pub fn lossy(&self) -> bool {
+        self.loss > 0.0
+    }
+
+    /// Broadcasts `sender`'s state at `tick`, adding Gaussian noise to each coordinate.
+    pub fn send(&mut self, sender: usize, tick: u64, pos: DVec3, heading: f64, landed: bool) {
+        let seq = self.next_seq[sender];
+        self.next_seq[sender] += 1;
+        let pos = if self.sigma > 0.0 {
+            let rng = self.noise.at(sender as u64, seq);
+            let (a, b) = gaussian_pair(rng);
+            let (c, _) = gaussian_pair(rng);
+            pos + DVec3::new(a, b, c) * self.sigma
+        } else {
+            pos
+        };
+        let h = &mut self.histories[sender];
+        h.push_back(Beacon {
+            seq,
+            sent_tick: tick,
+            pos,
+            heading,
+            landed,
+        });
+        // Drop what no receiver can use any more.
+        while let Some(front) = h.front() {
+            let arrival = front.sent_tick + self.latency_ticks;
+            if h.len() > 1 && arrival <= tick && tick - arrival > self.timeout_ticks {
+                h.pop_front();
+            } else {
+                break;
+            }
+        }
+    }
+
+    fn usable(&self, b: &Beacon, tick: u64) -> Option<bool> {
+        let arrival = b.sent_tick + self.latency_ticks;
+        if arrival > tick {
+            Some(false)
+        } else if tick - arrival > self.timeout_ticks {
+            None
+        } else {
+            Some(true)
+        }
+    }
+
+    /// The newest beacon of `sender` that has arrived anywhere by `tick` and is not timed out;
+    /// what every receiver hears when nothing is lost.
+    pub fn newest_delivered(&self, sender: usize, tick: u64) -> Option<&Beacon> {
+        for b in self.histories[sender].iter().rev() {
+            match self.usable(b, tick) {
+                Some(true) => return Some(b),
+                Some(false) => continue,
+                None => return None,
+            }
+        }
+        None
+    }
+
+    /// How far any beacon `receiver` might be holding from `sender` lies from the newest delivered
+    /// one, m: 0 without loss. Lets a spatial index on the newest beacons stay exact.
+    pub fn spread(&self, sender: usize, tick: u64) -> f64 {
+        if !self.lossy() {
+            return 0.0;
+        }
+        let Some(reference) = self.newest_delivered(sender, tick) else {
+            return 0.0;
+        };
+        let mut spread: f64 = 0.0;
+        for b in self.histories[sender].iter().rev() {
+            match self.usable(b, tick) {
+                Some(true) => spread = spread.max((b.pos - reference.pos).length()),
+                Some(false) => continue,
+                None => break,
+            }
+        }
+        spread
+    }
+
+    /// The beacon of `sender` that `receiver` holds at `tick`: the newest that arrived, was not
+    /// lost on the way to this receiver, and is younger than the timeout.
+    pub fn heard(&mut self, receiver: usize, sender: usize, tick: u64) -> Option<Beacon> {
+        if !self.lossy() {
+            return self.newest_delivered(sender, tick).copied();
+        }
+        let stream = ((sender as u64) << 32) | receiver as u64;
+        for i in (0..self.histories[sender].len()).rev() {
+            let b = self.histories[sender][i];
+            match self.usable(&b, tick) {
+                Some(true) => {
+                    if uniform(self.loss_streams.at(stream, b.seq)) >= self.loss {
+                        return Some(b);
+                    }
+                }
+                Some(false) => continue,
+                None => return None,
+            }
+        }
+        None
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn quiet() -> Params {
+        let mut p = Params::default();
+        p.comms.noise_sigma_m = 0.0;
+        p
+    }
+
+    #[test]
+    fn newest_heard_and_timeout() {
+        let p = quiet();
+        let mut c = Channel::new(2, &p, 1);
+        c.send(0, 0, DVec3::X, 0.0, false);
+        c.send(0, 10, DVec3::Y, 0.0, false);
+        assert_eq!(c.heard(1, 0, 10).unwrap().pos, DVec3::Y);
+        // 5 s = 250 steps after arrival it is still held; one step later it is forgotten.
+        assert!(c.heard(1, 0, 260).is_some());
+        assert!(c.heard(1, 0, 261).is_none());
+        assert!(c.heard(0, 1, 10).is_none());
+    }
+
+    #[test]
+    fn latency_delays() {
+        let mut p = quiet();
+        p.comms.latency_s = 0.1;
+        let mut c = Channel::new(2, &p, 1);
+        c.send(0, 0, DVec3::X, 0.0, false);
+        assert!(c.heard(1, 0, 4).is_none());
+        assert_eq!(c.heard(1, 0, 5).unwrap().pos, DVec3::X);
+    }
+
+    #[test]
+    fn loss_rate_and_determinism() {
+        let mut p = quiet();
+        p.comms.loss = 0.3;
+        let mut c = Channel::new(2, &p, 9);
+        let mut fresh = 0;
+        for k in 0..4000u64 {
+            c.send(0, k * 10, DVec3::splat(k as f64), 0.0, false);
+            if c.heard(1, 0, k * 10).map(|b| b.seq) == Some(k) {
+                fresh += 1;
+            }
+        }
+        let rate = 1.0 - fresh as f64 / 4000.0;
+        assert!((rate - 0.3).abs() < 0.03, "{rate}");
+        let again = c.clone().heard(1, 0, 39990);
+        assert_eq!(c.heard(1, 0, 39990), again);
+        p.comms.loss = 1.0;
+        c.set_params(&p);
+        assert!(c.heard(1, 0, 39990).is_none());
+    }
+
+    #[test]
+    fn noise_has_sigma() {
+        let p = Params::default();
+        let mut c = Channel::new(1, &p, 3);
+        let mut sq = 0.0;
+        for k in 0..3000u64 {
+            c.send(0, k, DVec3::ZERO, 0.0, false);
+            sq += c.newest_delivered(0, k).unwrap().pos.x.powi(2);
+        }
+        let sigma = (sq / 3000.0).sqrt();
+        assert!((sigma - 0.5).abs() < 0.03, "{sigma}");
+    }
+}

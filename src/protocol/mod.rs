@@ -1,0 +1,277 @@
+//! The control law shared by both protocols (attraction, clamp, yaw) and the protocol switch.
+//!
+//! - [`ffp`]: the omnidirectional Force Field Protocol (horizontal-only repulsion).
+//! - [`dffp`]: the Directional Force Field Protocol; its lobe is [`dffp::lobe`].
+//! - `none`: attraction only, the baseline for the time overhead.
+
+pub mod dffp;
+pub mod ffp;
+
+use crate::error::{Error, Result};
+use crate::params::Params;
+use glam::DVec3;
+use serde::{Deserialize, Serialize};
+use std::f64::consts::PI;
+
+pub use dffp::VirtualLimits;
+
+/// Which avoidance law a cooperating drone flies.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Protocol {
+    /// Attraction only: the no-avoidance baseline.
+    None,
+    /// The omnidirectional Force Field Protocol.
+    Ffp,
+    /// The Directional Force Field Protocol.
+    Dffp,
+}
+
+impl Protocol {
+    /// All three, in the order the tables print them.
+    pub const ALL: [Protocol; 3] = [Protocol::None, Protocol::Ffp, Protocol::Dffp];
+
+    /// The name used on the command line and in JSON: `none`, `ffp`, `dffp`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Protocol::None => "none",
+            Protocol::Ffp => "ffp",
+            Protocol::Dffp => "dffp",
+        }
+    }
+
+    /// Parses `none`, `ffp` or `dffp` (any case; `d-ffp` too).
+    pub fn parse(s: &str) -> Result<Protocol> {
+        match s.to_ascii_lowercase().as_str() {
+            "none" => Ok(Protocol::None),
+            "ffp" => Ok(Protocol::Ffp),
+            "dffp" | "d-ffp" => Ok(Protocol::Dffp),
+            _ => Err(Error::field(
+                "protocol",
+                format!("unknown protocol \"{s}\" (expected none, ffp or dffp)"),
+            )),
+        }
+    }
+
+    /// Distance beyond which an obstacle contributes exactly nothing, m (fr_dist + alpha).
+    pub fn cutoff(self, p: &Params) -> f64 {
+        match self {
+            Protocol::None => 0.0,
+            Protocol::Ffp => p.ffp.fr_dist + p.ffp.alpha,
+            Protocol::Dffp => p.dffp.fr_dist + p.dffp.alpha,
+        }
+    }
+}
+
+/// What a drone knows of one other drone: its last beaconed position and heading.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Obstacle {
+    /// Beaconed position, m.
+    pub pos: DVec3,
+    /// Beaconed compass heading, rad.
+    pub heading: f64,
+    /// The sender's order in the scenario; breaks the tie when two drones coincide.
+    pub index: usize,
+}
+
+/// The deciding drone's own state, as it knows it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Ownship {
+    /// Position, m.
+    pub pos: DVec3,
+    /// Compass heading, rad.
+    pub heading: f64,
+    /// Order in the scenario (see [`Obstacle::index`]).
+    pub index: usize,
+    /// D-FFP's virtual floor and ceiling from the previous step.
+    pub limits: VirtualLimits,
+}
+
+/// One control step's output, every vector in m/s.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Control {
+    /// Pull toward the waypoint.
+    pub attraction: DVec3,
+    /// Total push away from the obstacles, after the gain.
+    pub repulsion: DVec3,
+    /// attraction + repulsion, rescaled to max_speed if longer.
+    pub command: DVec3,
+    /// Yaw command, rad in [0, 2 pi).
+    pub yaw: f64,
+    /// The virtual limits after this step (updated by D-FFP only).
+    pub limits: VirtualLimits,
+}
+
+/// The unit compass vector of heading `h`: (sin h, cos h, 0).
+pub fn heading_vector(h: f64) -> DVec3 {
+    DVec3::new(libm::sin(h), libm::cos(h), 0.0)
+}
+
+/// Wraps an angle to [0, 2 pi).
+pub fn wrap_angle(a: f64) -> f64 {
+    let w = a.rem_euclid(2.0 * PI);
+    if w >= 2.0 * PI {
+        0.0
+    } else {
+        w
+    }
+}
+
+/// The field's distance falloff, shared by FFP and D-FFP: 1 inside `fr_dist`, then
+/// max(1 - ((d - fr_dist) / alpha)^2, 0).
+pub fn gamma(d: f64, fr_dist: f64, alpha: f64) -> f64 {
+    if d <= fr_dist {
+        1.0
+    } else {
+        let x = (d - fr_dist) / alpha;
+        (1.0 - x * x).max(0.0)
+    }
+}
+
+/// Where to push when two drones are at the same point (the thesis leaves it undefined):
+/// sideways, perpendicular to the drone's own heading, to its right if it comes first in the
+/// scenario and to its left otherwise, so two coincident drones with one heading split apart.
+pub fn escape_direction(heading: f64, self_index: usize, other_index: usize) -> DVec3 {
+    let right = DVec3::new(libm::cos(heading), -libm::sin(heading), 0.0);
+    if self_index <= other_index {
+        right
+    } else {
+        -right
+    }
+}
+
+/// Below this length a direction is taken as undefined (m); far below any noise or step.
+pub const DEGENERATE_M: f64 = 1e-9;
+
+/// `v` normalised, or `fallback` when `v` is too short to have a direction.
+pub fn unit_or(v: DVec3, fallback: DVec3) -> DVec3 {
+    let len = v.length();
+    if len > DEGENERATE_M {
+        v / len
+    } else {
+        fallback
+    }
+}
+
+/// attraction = unit(target - pos) * max_speed * beta, beta = 1 beyond t_dist and 0.5 inside.
+pub fn attraction(pos: DVec3, target: DVec3, p: &Params) -> DVec3 {
+    let to = target - pos;
+    let dist = to.length();
+    let beta = if dist >= p.control.t_dist { 1.0 } else { 0.5 };
+    unit_or(to, DVec3::ZERO) * (p.control.max_speed * beta)
+}
+
+/// `v` rescaled to `max` if it is longer.
+pub fn clamp_speed(v: DVec3, max: f64) -> DVec3 {
+    let len = v.length();
+    if len > max {
+        v * (max / len)
+    } else {
+        v
+    }
+}
+
+/// yaw = atan2(command.x, command.y); a command with no horizontal part keeps `current`
+/// (atan2(0, 0) would snap every hovering drone to north).
+pub fn yaw_command(command: DVec3, current: f64) -> f64 {
+    if command.x.abs() < DEGENERATE_M && command.y.abs() < DEGENERATE_M {
+        current
+    } else {
+        wrap_angle(libm::atan2(command.x, command.y))
+    }
+}
+
+/// One control step of a cooperating drone: attraction plus the protocol's repulsion.
+pub fn control_step(
+    protocol: Protocol,
+    own: &Ownship,
+    target: DVec3,
+    obstacles: &[Obstacle],
+    p: &Params,
+) -> Control {
+    let mut limits = own.limits;
+    let repulsion = match protocol {
+        Protocol::None => DVec3::ZERO,
+        Protocol::Ffp => ffp::repulsion(own, obstacles, p),
+        Protocol::Dffp => {
+            limits = dffp::update_limits(own.limits, own.pos.z, target.z, &p.dffp);
+            dffp::repulsion(&Ownship { limits, ..*own }, target.z, obstacles, p)
+        }
+    };
+    let attraction = attraction(own.pos, target, p);
+    let command = clamp_speed(attraction + repulsion, p.control.max_speed);
+    Control {
+        attraction,
+        repulsion,
+        command,
+        yaw: yaw_command(command, own.heading),
+        limits,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn gamma_by_hand() {
+        assert_eq!(gamma(0.0, 40.0, 80.5), 1.0);
+        assert_eq!(gamma(40.0, 40.0, 80.5), 1.0);
+        // d = 80.25: x = 40.25 / 80.5 = 0.5, gamma = 0.75.
+        assert!((gamma(80.25, 40.0, 80.5) - 0.75).abs() < 1e-15);
+        assert_eq!(gamma(120.5, 40.0, 80.5), 0.0);
+        assert_eq!(gamma(500.0, 40.0, 80.5), 0.0);
+        // D-FFP: d = 85: x = 0.5, gamma = 0.75; d = 100: 0.
+        assert!((gamma(85.0, 70.0, 30.0) - 0.75).abs() < 1e-15);
+        assert_eq!(gamma(100.0, 70.0, 30.0), 0.0);
+    }
+
+    #[test]
+    fn attraction_halves_inside_t_dist() {
+        let p = Params::default();
+        let a = attraction(DVec3::ZERO, DVec3::new(0.0, 100.0, 0.0), &p);
+        assert_eq!(a, DVec3::new(0.0, 10.0, 0.0));
+        let a = attraction(DVec3::ZERO, DVec3::new(30.0, 0.0, 0.0), &p);
+        assert_eq!(a, DVec3::new(5.0, 0.0, 0.0));
+        assert_eq!(attraction(DVec3::ONE, DVec3::ONE, &p), DVec3::ZERO);
+    }
+
+    #[test]
+    fn clamp_rescales_only_when_longer() {
+        assert_eq!(
+            clamp_speed(DVec3::new(30.0, 40.0, 0.0), 10.0),
+            DVec3::new(6.0, 8.0, 0.0)
+        );
+        assert_eq!(
+            clamp_speed(DVec3::new(3.0, 4.0, 0.0), 10.0),
+            DVec3::new(3.0, 4.0, 0.0)
+        );
+    }
+
+    #[test]
+    fn yaw_is_compass() {
+        assert_eq!(yaw_command(DVec3::new(0.0, 1.0, 0.0), 1.0), 0.0);
+        assert!((yaw_command(DVec3::new(1.0, 0.0, 0.0), 0.0) - PI / 2.0).abs() < 1e-15);
+        assert!((yaw_command(DVec3::new(-1.0, 0.0, 0.0), 0.0) - 1.5 * PI).abs() < 1e-15);
+        assert_eq!(yaw_command(DVec3::new(0.0, 0.0, 2.0), 0.7), 0.7);
+    }
+
+    #[test]
+    fn escape_sides_differ() {
+        let a = escape_direction(0.0, 0, 1);
+        let b = escape_direction(0.0, 1, 0);
+        assert_eq!(a, DVec3::new(1.0, 0.0, 0.0));
+        assert_eq!(b, -a);
+    }
+
+    #[test]
+    fn protocol_names() {
+        for p in Protocol::ALL {
+            assert_eq!(Protocol::parse(p.name()).unwrap(), p);
+        }
+        assert_eq!(
+            Protocol::parse("magnet").unwrap_err().message(),
+            "protocol: unknown protocol \"magnet\" (expected none, ffp or dffp)"
+        );
+    }
+}

@@ -1,0 +1,152 @@
+//! KML import: one drone per Placemark with a LineString (lon,lat[,alt] tuples), projected
+//! to metres on a local tangent plane at the file's bounding-box centre, as ArduSim reads them.
+
+use super::{DroneSpec, Scenario, DEFAULT_TIME_LIMIT_S, SCENARIO_FORMAT};
+use crate::error::{Error, Result};
+
+/// Earth radius used for the projection, m (the IUGG mean radius, as SPEC.md).
+pub const EARTH_RADIUS_M: f64 = 6_371_008.8;
+/// Altitude the routes are flown at, m: ArduSim magnetics' `altitude`; KML altitudes are 0.
+pub const FLIGHT_ALTITUDE_M: f64 = 40.0;
+
+/// Projects (lon, lat) in degrees to (x east, y north) in metres around (lon0, lat0):
+/// an equirectangular local tangent plane, exact to millimetres over these kilometre scales.
+pub fn project(lon: f64, lat: f64, lon0: f64, lat0: f64) -> (f64, f64) {
+    let k = std::f64::consts::PI / 180.0;
+    let x = EARTH_RADIUS_M * (lon - lon0) * k * libm::cos(lat0 * k);
+    let y = EARTH_RADIUS_M * (lat - lat0) * k;
+    (x, y)
+}
+
+fn parse_coordinates(text: &str, who: &str) -> Result<Vec<(f64, f64)>> {
+    let mut out = Vec::new();
+    for (k, tuple) in text.split_whitespace().enumerate() {
+        let parts: Vec<&str> = tuple.split(',').collect();
+        let bad = || {
+            Error::new(format!(
+                "Placemark \"{who}\": coordinate {} \"{tuple}\" is not lon,lat[,alt]",
+                k + 1
+            ))
+        };
+        if parts.len() < 2 || parts.len() > 3 {
+            return Err(bad());
+        }
+        let lon: f64 = parts[0].trim().parse().map_err(|_| bad())?;
+        let lat: f64 = parts[1].trim().parse().map_err(|_| bad())?;
+        if !lon.is_finite()
+            || !lat.is_finite()
+            || !(-180.0..=180.0).contains(&lon)
+            || !(-90.0..=90.0).contains(&lat)
+        {
+            return Err(Error::new(format!(
+                "Placemark \"{who}\": coordinate {} \"{tuple}\" is out of range",
+                k + 1
+            )));
+        }
+        out.push((lon, lat));
+    }
+    Ok(out)
+}
+
+/// Imports KML text as a scenario called `name`. Each Placemark's first coordinate is the start,
+/// the rest are waypoints; every point is flown at [`FLIGHT_ALTITUDE_M`].
+pub fn import(text: &str, name: &str) -> Result<Scenario> {
+    let doc =
+        roxmltree::Document::parse(text).map_err(|e| Error::new(format!("not valid KML: {e}")))?;
+    let mut lines: Vec<(String, Vec<(f64, f64)>)> = Vec::new();
+    for pm in doc.descendants().filter(|n| n.has_tag_name("Placemark")) {
+        let id = pm
+            .children()
+            .find(|n| n.has_tag_name("name"))
+            .and_then(|n| n.text())
+            .map(|t| t.trim().to_string())
+            .filter(|t| !t.is_empty())
+            .unwrap_or_else(|| format!("uav{}", lines.len() + 1));
+        let Some(ls) = pm.descendants().find(|n| n.has_tag_name("LineString")) else {
+            continue;
+        };
+        let coords = ls
+            .descendants()
+            .find(|n| n.has_tag_name("coordinates"))
+            .and_then(|n| n.text())
+            .unwrap_or("");
+        lines.push((id.clone(), parse_coordinates(coords, &id)?));
+    }
+    if lines.is_empty() {
+        return Err(Error::new("no Placemark with a LineString in the KML"));
+    }
+    let all = lines.iter().flat_map(|(_, c)| c.iter());
+    let (mut lo_lon, mut lo_lat, mut hi_lon, mut hi_lat) = (
+        f64::INFINITY,
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+        f64::NEG_INFINITY,
+    );
+    for &(lon, lat) in all {
+        lo_lon = lo_lon.min(lon);
+        hi_lon = hi_lon.max(lon);
+        lo_lat = lo_lat.min(lat);
+        hi_lat = hi_lat.max(lat);
+    }
+    let (lon0, lat0) = ((lo_lon + hi_lon) / 2.0, (lo_lat + hi_lat) / 2.0);
+    let drones = lines
+        .into_iter()
+        .map(|(id, c)| DroneSpec {
+            id,
+            route: c
+                .iter()
+                .map(|&(lon, lat)| {
+                    let (x, y) = project(lon, lat, lon0, lat0);
+                    [x, y, FLIGHT_ALTITUDE_M]
+                })
+                .collect(),
+            avoids: true,
+            depart_s: 0.0,
+            land: true,
+        })
+        .collect();
+    let s = Scenario {
+        format: SCENARIO_FORMAT.to_string(),
+        name: name.to_string(),
+        description: String::new(),
+        drones,
+        time_limit_s: DEFAULT_TIME_LIMIT_S,
+    };
+    s.validate()?;
+    Ok(s)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn errors() {
+        assert!(import("not xml", "x")
+            .unwrap_err()
+            .message()
+            .starts_with("not valid KML"));
+        let no_line = "<kml><Document><Placemark><name>a</name><Point><coordinates>0,0,0</coordinates></Point></Placemark></Document></kml>";
+        assert_eq!(
+            import(no_line, "x").unwrap_err().message(),
+            "no Placemark with a LineString in the KML"
+        );
+        let one_point = "<kml><Placemark><name>a</name><LineString><coordinates>0,0,0</coordinates></LineString></Placemark></kml>";
+        assert!(import(one_point, "x")
+            .unwrap_err()
+            .message()
+            .starts_with("drones[0].route: needs at least 2 points"));
+        let junk = "<kml><Placemark><name>a</name><LineString><coordinates>0,0 x,1</coordinates></LineString></Placemark></kml>";
+        assert_eq!(
+            import(junk, "x").unwrap_err().message(),
+            "Placemark \"a\": coordinate 2 \"x,1\" is not lon,lat[,alt]"
+        );
+    }
+
+    #[test]
+    fn projection_scale() {
+        // 0.001 degrees of latitude is 111.2 m.
+        let (_, y) = project(0.0, 0.001, 0.0, 0.0);
+        assert!((y - 111.195).abs() < 0.001);
+    }
+}
