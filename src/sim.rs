@@ -60,7 +60,7 @@ pub struct Drone {
 /// Values per drone in [`World::write_state`], and their offsets.
 pub mod layout {
     /// Values per drone.
-    pub const STRIDE: usize = 24;
+    pub const STRIDE: usize = 25;
     /// Position x, y, z (m).
     pub const X: usize = 0;
     /// Velocity x, y, z (m/s).
@@ -89,6 +89,8 @@ pub mod layout {
     pub const AVOIDS: usize = 22;
     /// 1 while it is inside the collision distance of another airborne drone.
     pub const VIOLATING: usize = 23;
+    /// Distance to the nearest other airborne drone now (m), -1 when there is none.
+    pub const NEAREST: usize = 24;
 }
 
 /// A running simulation.
@@ -495,11 +497,19 @@ impl World {
             } else {
                 0.0
             };
-            let violating = d.status != Status::Landed
-                && self.drones.iter().enumerate().any(|(j, o)| {
-                    j != i && o.status != Status::Landed && o.craft.pos.distance(d.craft.pos) < cd
-                });
-            s[VIOLATING] = if violating { 1.0 } else { 0.0 };
+            // All pairs: the lab shows at most a few hundred drones, and this runs once per frame.
+            let nearest = if d.status == Status::Landed {
+                f64::INFINITY
+            } else {
+                self.drones
+                    .iter()
+                    .enumerate()
+                    .filter(|&(j, o)| j != i && o.status != Status::Landed)
+                    .map(|(_, o)| o.craft.pos.distance(d.craft.pos))
+                    .fold(f64::INFINITY, f64::min)
+            };
+            s[VIOLATING] = if nearest < cd { 1.0 } else { 0.0 };
+            s[NEAREST] = if nearest.is_finite() { nearest } else { -1.0 };
         }
     }
 

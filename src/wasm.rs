@@ -140,6 +140,7 @@ struct Layout {
     min_sep: usize,
     avoids: usize,
     violating: usize,
+    nearest: usize,
 }
 
 /// Offsets into the per-frame state array.
@@ -162,6 +163,7 @@ pub fn state_layout() -> JsValue {
         min_sep: MIN_SEP,
         avoids: AVOIDS,
         violating: VIOLATING,
+        nearest: NEAREST,
     })
 }
 

@@ -1,0 +1,82 @@
+// The controls: scenario buttons, the clock, the live parameter sliders.
+
+import type { Params, ScenarioInfo, SliderInfo } from './types';
+
+export function byId<T extends HTMLElement>(id: string): T {
+  const el = document.getElementById(id);
+  if (!el) throw new Error(`page is missing #${id}`);
+  return el as T;
+}
+
+export function scenarioButtons(list: ScenarioInfo[], onPick: (name: string) => void): Map<string, HTMLButtonElement> {
+  const nav = byId('scenarios');
+  const buttons = new Map<string, HTMLButtonElement>();
+  for (const s of list) {
+    const b = document.createElement('button');
+    b.type = 'button';
+    b.textContent = s.name;
+    b.title = s.description;
+    b.dataset.scenario = s.name;
+    b.addEventListener('click', () => onPick(s.name));
+    nav.appendChild(b);
+    buttons.set(s.name, b);
+  }
+  return buttons;
+}
+
+export function getPath(p: Params, path: string): number {
+  const [a, b] = path.split('.') as [string, string];
+  const s = p[a];
+  return typeof s === 'object' && s ? (s[b] ?? NaN) : NaN;
+}
+
+export function withPath(p: Params, path: string, v: number): Params {
+  const [a, b] = path.split('.') as [string, string];
+  const copy = structuredClone(p);
+  const s = copy[a];
+  if (typeof s === 'object' && s) s[b] = v;
+  return copy;
+}
+
+function decimals(step: number): number {
+  const s = String(step);
+  return s.includes('.') ? s.split('.')[1]!.length : 0;
+}
+
+/** Builds one slider per parameter, each with its numeric read-out; calls `onChange` live. */
+export class Sliders {
+  private inputs = new Map<string, { input: HTMLInputElement; out: HTMLOutputElement; info: SliderInfo }>();
+
+  constructor(list: SliderInfo[], onChange: (path: string, value: number) => void) {
+    const box = byId('sliders');
+    for (const info of list) {
+      const id = `p-${info.path.replace('.', '-')}`;
+      const label = document.createElement('label');
+      label.htmlFor = id;
+      label.textContent = info.label + (info.unit ? ` (${info.unit})` : '');
+      const input = document.createElement('input');
+      input.type = 'range';
+      input.id = id;
+      input.min = String(info.min);
+      input.max = String(info.max);
+      input.step = String(info.step);
+      input.dataset.path = info.path;
+      const out = document.createElement('output');
+      out.htmlFor = id;
+      input.addEventListener('input', () => {
+        out.textContent = Number(input.value).toFixed(decimals(info.step));
+        onChange(info.path, Number(input.value));
+      });
+      box.append(label, input, out);
+      this.inputs.set(info.path, { input, out, info });
+    }
+  }
+
+  show(p: Params): void {
+    for (const [path, { input, out, info }] of this.inputs) {
+      const v = getPath(p, path);
+      input.value = String(v);
+      out.textContent = v.toFixed(decimals(info.step));
+    }
+  }
+}

@@ -1,0 +1,260 @@
+// Canvas drawing of one pane, in metres with a scale bar. Drawing only: every position,
+// vector and iso-line comes from the core.
+
+import type { Pane } from './sim';
+import { layout } from './sim';
+import type { Params, Scenario } from './types';
+
+export const COLOURS = ['#1f77b4', '#d62728', '#2ca02c', '#9467bd', '#ff7f0e', '#17becf', '#e377c2', '#8c564b', '#bcbd22', '#7f7f7f'];
+
+export const VECTOR_M_PER_MPS = 3; // a 10 m/s vector is drawn 30 m long
+
+/** World (m, y north) to canvas CSS pixels (y down). */
+export class View {
+  cx = 0;
+  cy = 0;
+  scale = 1; // px per metre
+  width = 1;
+  height = 1;
+
+  fit(scenario: Scenario, width: number, height: number, margin: number): void {
+    let x0 = Infinity, y0 = Infinity, x1 = -Infinity, y1 = -Infinity;
+    for (const d of scenario.drones) {
+      for (const p of d.route) {
+        x0 = Math.min(x0, p[0]); x1 = Math.max(x1, p[0]);
+        y0 = Math.min(y0, p[1]); y1 = Math.max(y1, p[1]);
+      }
+    }
+    x0 -= margin; x1 += margin; y0 -= margin; y1 += margin;
+    this.width = width;
+    this.height = height;
+    this.cx = (x0 + x1) / 2;
+    this.cy = (y0 + y1) / 2;
+    this.scale = Math.max(1e-3, Math.min(width / (x1 - x0), height / (y1 - y0)));
+  }
+
+  sx(x: number): number { return this.width / 2 + (x - this.cx) * this.scale; }
+  sy(y: number): number { return this.height / 2 - (y - this.cy) * this.scale; }
+  wx(px: number): number { return this.cx + (px - this.width / 2) / this.scale; }
+  wy(py: number): number { return this.cy - (py - this.height / 2) / this.scale; }
+}
+
+export interface DrawOptions {
+  vectors: boolean;
+  fields: boolean;
+  trails: boolean;
+  routes: boolean;
+}
+
+/** The D-FFP iso-lines for the current parameters, in the drone frame (x right, y forward). */
+export interface FieldShapes {
+  levels: number[];
+  lines: Float64Array[];
+}
+
+/** Levels drawn: three inside the lobe (above the 0.2 floor) and one omnidirectional ring. */
+export const ISO_LEVELS = [0.9, 0.6, 0.3, 0.1];
+/** The lobe is filled down to this level, the level the pixel test looks for. */
+export const LOBE_FILL_LEVEL = 0.3;
+export const LOBE_FILL = 'rgba(255, 140, 0, 0.28)';
+
+function num(p: Params, section: string, key: string): number {
+  const s = p[section];
+  return typeof s === 'object' && s ? (s[key] ?? 0) : 0;
+}
+
+function nice(m: number): number {
+  const steps = [1, 2, 5];
+  let best = 1;
+  for (let e = 0; e < 7; e++) for (const s of steps) if (s * 10 ** e <= m) best = s * 10 ** e;
+  return best;
+}
+
+function arrow(ctx: CanvasRenderingContext2D, x: number, y: number, dx: number, dy: number, colour: string): void {
+  const len = Math.hypot(dx, dy);
+  if (len < 2) return;
+  ctx.strokeStyle = colour;
+  ctx.fillStyle = colour;
+  ctx.lineWidth = 2;
+  ctx.beginPath();
+  ctx.moveTo(x, y);
+  ctx.lineTo(x + dx, y + dy);
+  ctx.stroke();
+  const ux = dx / len, uy = dy / len, h = Math.min(8, len / 2);
+  ctx.beginPath();
+  ctx.moveTo(x + dx, y + dy);
+  ctx.lineTo(x + dx - ux * h - uy * h * 0.5, y + dy - uy * h + ux * h * 0.5);
+  ctx.lineTo(x + dx - ux * h + uy * h * 0.5, y + dy - uy * h - ux * h * 0.5);
+  ctx.closePath();
+  ctx.fill();
+}
+
+/** Traces an iso-line (drone frame) around a drone at (px, py) with compass heading h. */
+function traceIso(ctx: CanvasRenderingContext2D, line: Float64Array, px: number, py: number, h: number, scale: number): void {
+  const s = Math.sin(h), c = Math.cos(h);
+  ctx.beginPath();
+  for (let k = 0; k < line.length; k += 2) {
+    const rx = line[k]!, fy = line[k + 1]!;
+    // Drone frame (right, forward) to world (east, north), then to the screen (y down).
+    const ex = rx * c + fy * s;
+    const ny = -rx * s + fy * c;
+    const X = px + ex * scale, Y = py - ny * scale;
+    if (k === 0) ctx.moveTo(X, Y); else ctx.lineTo(X, Y);
+  }
+  ctx.closePath();
+}
+
+export function drawPane(
+  ctx: CanvasRenderingContext2D,
+  pane: Pane,
+  scenario: Scenario,
+  view: View,
+  params: Params,
+  field: FieldShapes | null,
+  opt: DrawOptions,
+  title: string,
+): void {
+  const L = layout();
+  const st = pane.state;
+  const n = scenario.drones.length;
+  const W = view.width, H = view.height;
+  ctx.fillStyle = '#fbfbf8';
+  ctx.fillRect(0, 0, W, H);
+
+  // Light 100 m grid, for a sense of scale under the routes.
+  const g = nice(120 / view.scale);
+  ctx.strokeStyle = '#ecece6';
+  ctx.lineWidth = 1;
+  ctx.beginPath();
+  for (let x = Math.floor(view.wx(0) / g) * g; x < view.wx(W); x += g) { ctx.moveTo(view.sx(x), 0); ctx.lineTo(view.sx(x), H); }
+  for (let y = Math.floor(view.wy(H) / g) * g; y < view.wy(0); y += g) { ctx.moveTo(0, view.sy(y)); ctx.lineTo(W, view.sy(y)); }
+  ctx.stroke();
+
+  const section = pane.protocol === 'ffp' ? 'ffp' : 'dffp';
+  const fr = num(params, section, 'fr_dist'), alpha = num(params, section, 'alpha');
+  const safety = num(params, 'metrics', 'collision_distance_m');
+
+  const live = (i: number) => st[i * L.stride + L.status] !== 3;
+  const avoids = (i: number) => st[i * L.stride + L.avoids] === 1;
+
+  // Fields first, under everything else.
+  if (opt.fields) {
+    for (let i = 0; i < n; i++) {
+      if (!live(i) || !avoids(i)) continue;
+      const o = i * L.stride;
+      const px = view.sx(st[o + L.x]!), py = view.sy(st[o + L.x + 1]!), h = st[o + L.heading]!;
+      ctx.fillStyle = pane.protocol === 'ffp' ? 'rgba(70, 110, 200, 0.10)' : 'rgba(70, 110, 200, 0.07)';
+      ctx.beginPath(); ctx.arc(px, py, fr * view.scale, 0, 2 * Math.PI); ctx.fill();
+      ctx.strokeStyle = 'rgba(70, 110, 200, 0.45)';
+      ctx.setLineDash([4, 4]);
+      ctx.lineWidth = 1;
+      ctx.beginPath(); ctx.arc(px, py, (fr + alpha) * view.scale, 0, 2 * Math.PI); ctx.stroke();
+      ctx.setLineDash([]);
+      if (field) {
+        field.levels.forEach((level, k) => {
+          const line = field.lines[k]!;
+          traceIso(ctx, line, px, py, h, view.scale);
+          if (level === LOBE_FILL_LEVEL) { ctx.fillStyle = LOBE_FILL; ctx.fill(); }
+          ctx.strokeStyle = level > 0.2 ? 'rgba(200, 90, 0, 0.8)' : 'rgba(200, 90, 0, 0.4)';
+          ctx.lineWidth = 1;
+          ctx.stroke();
+        });
+      }
+    }
+  }
+
+  if (opt.routes) {
+    for (let i = 0; i < n; i++) {
+      const r = scenario.drones[i]!.route;
+      ctx.strokeStyle = COLOURS[i % COLOURS.length]!;
+      ctx.globalAlpha = 0.45;
+      ctx.setLineDash([6, 5]);
+      ctx.lineWidth = 1.2;
+      ctx.beginPath();
+      r.forEach((p, k) => (k === 0 ? ctx.moveTo(view.sx(p[0]), view.sy(p[1])) : ctx.lineTo(view.sx(p[0]), view.sy(p[1]))));
+      ctx.stroke();
+      ctx.setLineDash([]);
+      for (let k = 1; k < r.length; k++) {
+        const p = r[k]!;
+        ctx.beginPath();
+        ctx.arc(view.sx(p[0]), view.sy(p[1]), 4, 0, 2 * Math.PI);
+        ctx.stroke();
+      }
+      ctx.globalAlpha = 1;
+    }
+  }
+
+  if (opt.trails) {
+    for (let i = 0; i < n; i++) {
+      const t = pane.trails[i]!;
+      if (t.xs.length < 2) continue;
+      ctx.strokeStyle = COLOURS[i % COLOURS.length]!;
+      ctx.lineWidth = 2;
+      ctx.beginPath();
+      ctx.moveTo(view.sx(t.xs[0]!), view.sy(t.ys[0]!));
+      for (let k = 1; k < t.xs.length; k++) ctx.lineTo(view.sx(t.xs[k]!), view.sy(t.ys[k]!));
+      const o = i * L.stride;
+      if (live(i)) ctx.lineTo(view.sx(st[o + L.x]!), view.sy(st[o + L.x + 1]!));
+      ctx.stroke();
+    }
+  }
+
+  const small = n > 60;
+  for (let i = 0; i < n; i++) {
+    const o = i * L.stride;
+    const px = view.sx(st[o + L.x]!), py = view.sy(st[o + L.x + 1]!), h = st[o + L.heading]!;
+    const colour = COLOURS[i % COLOURS.length]!;
+    if (!live(i)) {
+      ctx.strokeStyle = '#999';
+      ctx.lineWidth = 1.5;
+      ctx.beginPath(); ctx.moveTo(px - 4, py - 4); ctx.lineTo(px + 4, py + 4); ctx.moveTo(px + 4, py - 4); ctx.lineTo(px - 4, py + 4); ctx.stroke();
+      continue;
+    }
+    const violating = st[o + L.violating] === 1;
+    ctx.strokeStyle = violating ? '#e00000' : 'rgba(0,0,0,0.35)';
+    ctx.fillStyle = violating ? 'rgba(230, 0, 0, 0.25)' : 'transparent';
+    ctx.lineWidth = violating ? 2 : 1;
+    ctx.beginPath(); ctx.arc(px, py, Math.max(3, safety * view.scale), 0, 2 * Math.PI); ctx.fill(); ctx.stroke();
+
+    if (opt.vectors && avoids(i)) {
+      const k = VECTOR_M_PER_MPS * view.scale;
+      arrow(ctx, px, py, st[o + L.attraction]! * k, -st[o + L.attraction + 1]! * k, '#1f5fd6');
+      arrow(ctx, px, py, st[o + L.repulsion]! * k, -st[o + L.repulsion + 1]! * k, '#d62020');
+      arrow(ctx, px, py, st[o + L.command]! * k, -st[o + L.command + 1]! * k, '#16a016');
+    }
+
+    // The icon: an arrowhead along the heading.
+    const size = small ? 6 : 10;
+    const fx = Math.sin(h), fy = -Math.cos(h);
+    ctx.beginPath();
+    ctx.moveTo(px + fx * size * 1.4, py + fy * size * 1.4);
+    ctx.lineTo(px - fx * size * 0.8 - fy * size * 0.8, py - fy * size * 0.8 + fx * size * 0.8);
+    ctx.lineTo(px - fx * size * 0.4, py - fy * size * 0.4);
+    ctx.lineTo(px - fx * size * 0.8 + fy * size * 0.8, py - fy * size * 0.8 - fx * size * 0.8);
+    ctx.closePath();
+    ctx.fillStyle = avoids(i) ? colour : '#ffffff';
+    ctx.strokeStyle = st[o + L.held] === 1 ? '#000' : avoids(i) ? '#ffffff' : colour;
+    ctx.lineWidth = st[o + L.held] === 1 ? 3 : 1.5;
+    ctx.fill();
+    ctx.stroke();
+    if (!small) {
+      ctx.fillStyle = '#333';
+      ctx.font = '11px system-ui, sans-serif';
+      ctx.fillText(`${scenario.drones[i]!.id} ${st[o + L.x + 2]!.toFixed(0)} m`, px + 12, py - 8);
+    }
+  }
+
+  // Scale bar and title.
+  const bar = nice(110 / view.scale);
+  const bx = 14, by = H - 16;
+  ctx.strokeStyle = '#222';
+  ctx.fillStyle = '#222';
+  ctx.lineWidth = 2;
+  ctx.beginPath(); ctx.moveTo(bx, by); ctx.lineTo(bx + bar * view.scale, by); ctx.moveTo(bx, by - 5); ctx.lineTo(bx, by + 3); ctx.moveTo(bx + bar * view.scale, by - 5); ctx.lineTo(bx + bar * view.scale, by + 3); ctx.stroke();
+  ctx.font = '12px system-ui, sans-serif';
+  ctx.fillText(`${bar} m`, bx + 4, by - 6);
+  ctx.font = 'bold 15px system-ui, sans-serif';
+  ctx.fillText(title, 12, 22);
+  ctx.font = '12px system-ui, sans-serif';
+  ctx.fillText(`t = ${pane.sim.time().toFixed(1)} s   N ↑`, 12, 40);
+}
