@@ -28,7 +28,7 @@ pub mod spatial;
 pub mod step;
 
 #[cfg(target_arch = "wasm32")]
-mod wasm;
+pub mod wasm;
 
 pub use error::{Error, Result};
 pub use params::Params;

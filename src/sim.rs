@@ -262,7 +262,11 @@ impl World {
         if d.status == Status::Landed {
             return Ok(());
         }
-        d.held = Some(DVec3::new(x, y, d.craft.pos.z));
+        let p = DVec3::new(x, y, d.craft.pos.z);
+        d.held = Some(p);
+        // Moved at once, so that the next frame shows it where the pointer is.
+        d.craft.pos = p;
+        d.craft.vel = DVec3::ZERO;
         Ok(())
     }
 

@@ -5,7 +5,7 @@
 //! as a thrown `Error` carrying the core's one-line message.
 #![allow(missing_docs)]
 
-use crate::error::{from_serde, Error};
+use crate::error::Error;
 use crate::params::{slider_params, Params};
 use crate::protocol::dffp::iso_line;
 use crate::protocol::Protocol;
@@ -21,8 +21,17 @@ fn js_err(e: Error) -> JsError {
 }
 
 fn from_js<T: DeserializeOwned>(v: JsValue, what: &str) -> Result<T, JsError> {
-    serde_path_to_error::deserialize(serde_wasm_bindgen::Deserializer::from(v))
-        .map_err(|e| js_err(from_serde(e).context(what)))
+    if v.is_undefined() || v.is_function() || v.is_symbol() {
+        return Err(js_err(Error::new(format!(
+            "{what}: missing or not a JSON value"
+        ))));
+    }
+    // Through JSON text, parsed by the same code as the CLI's files: serde-wasm-bindgen reads only
+    // a struct's known keys, so an unknown field would pass silently, and the messages would differ.
+    let text = js_sys::JSON::stringify(&v)
+        .map_err(|_| js_err(Error::new(format!("{what}: cannot be read as JSON"))))?;
+    let text: String = text.into();
+    crate::error::parse_json(&text).map_err(|e| js_err(e.context(what)))
 }
 
 fn to_js<T: Serialize + ?Sized>(v: &T) -> JsValue {
@@ -199,6 +208,7 @@ pub fn baseline_time_js(
 
 /// A live simulation for one pane.
 #[wasm_bindgen]
+#[derive(Debug)]
 pub struct Sim {
     world: World,
     buf: Vec<f64>,

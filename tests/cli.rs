@@ -1,4 +1,5 @@
 //! The command line as a script would use it: JSON out, one-line errors with exit code 2.
+#![cfg(not(target_arch = "wasm32"))]
 
 use std::io::Write;
 use std::process::{Command, Output, Stdio};

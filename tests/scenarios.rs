@@ -1,4 +1,5 @@
 //! The built-in scenarios equal what the KML import makes of ArduSim's files.
+#![cfg(not(target_arch = "wasm32"))]
 
 use dffp::scenario::{builtin, builtin::ARDUSIM_FILES, kml};
 use std::path::Path;

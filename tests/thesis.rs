@@ -1,4 +1,5 @@
 //! The thesis's experiments on this model: what must hold, and what is pinned.
+#![cfg(not(target_arch = "wasm32"))]
 
 use dffp::experiments::{self, THESIS_TABLE_5_1};
 use dffp::scenario::builtin;

@@ -41,6 +41,7 @@ class App {
   private buttons: Map<string, HTMLButtonElement>;
   private lastMetrics = 0;
   private fastForward: Promise<void> | null = null;
+  private dragPointer: number | null = null;
   firstFrameAt: number | null = null;
   frames = 0;
   opt: DrawOptions = { vectors: false, fields: true, trails: true, routes: true };
@@ -84,17 +85,20 @@ class App {
     byId('play').textContent = on ? '❚❚ Pause' : '▶ Play';
   }
 
-  loadNamed(name: string, drones?: number, seed?: number): void {
+  /** Loads a built-in or random scenario; returns the error shown, if any. */
+  loadNamed(name: string, drones?: number, seed?: number): string | null {
     try {
       const s = core.getScenario(name, drones ?? null, seed ?? this.seed) as Scenario;
       if (seed !== undefined) this.seed = seed;
       this.load(s);
+      return null;
     } catch (e) {
       showError(errorText(e));
+      return errorText(e);
     }
   }
 
-  private loadRandom(): void {
+  private loadRandom(): void | null {
     const n = Number(byId<HTMLInputElement>('random-n').value);
     const seed = Number(byId<HTMLInputElement>('random-seed').value);
     if (!Number.isInteger(n) || n < 2 || n > 200) return showError(`random N: must be a whole number from 2 to 200 (got ${byId<HTMLInputElement>('random-n').value})`);
@@ -206,21 +210,24 @@ class App {
       const p = world(e);
       const i = this.nearestDrone(k, p.px, p.py, e.pointerType === 'touch' ? 32 : 18);
       if (i < 0) return;
-      c.setPointerCapture(e.pointerId);
+      // Capture keeps the drag when the pointer leaves the canvas; the id check below does not rely on it.
+      try { c.setPointerCapture(e.pointerId); } catch { /* synthetic pointers may not capture */ }
+      this.dragPointer = e.pointerId;
       c.classList.add('dragging');
       this.lab.grab(i, p.x, p.y);
       this.draw();
       e.preventDefault();
     });
     c.addEventListener('pointermove', (e) => {
-      if (!this.lab.held || !c.hasPointerCapture(e.pointerId)) return;
+      if (!this.lab.held || this.dragPointer !== e.pointerId) return;
       const p = world(e);
       this.lab.moveHeld(p.x, p.y);
       this.draw();
     });
     const up = (e: PointerEvent) => {
-      if (!c.hasPointerCapture(e.pointerId)) return;
-      c.releasePointerCapture(e.pointerId);
+      if (this.dragPointer !== e.pointerId) return;
+      this.dragPointer = null;
+      if (c.hasPointerCapture(e.pointerId)) c.releasePointerCapture(e.pointerId);
       c.classList.remove('dragging');
       this.lab.drop();
       this.draw();
@@ -242,6 +249,13 @@ class App {
       if (d <= bestD) { bestD = d; best = i; }
     }
     return best;
+  }
+
+  /** A world point (m) in pane k, in client (page viewport) pixels. */
+  worldToClient(pane: number, x: number, y: number): { x: number; y: number } {
+    const v = this.views[pane]!;
+    const r = this.canvases[pane]!.getBoundingClientRect();
+    return { x: r.left + v.sx(x), y: r.top + v.sy(y) };
   }
 
   /** Where drone i is drawn in pane k, in client (page viewport) pixels. */
@@ -339,8 +353,11 @@ function urlRequest(app: App): void {
       app.speed = v;
       byId<HTMLSelectElement>('speed').value = String(v);
     }
-    app.loadNamed(name, drones, seed);
-    if (!app.lab) app.loadNamed('CR90');
+    const failed = app.loadNamed(name, drones, seed);
+    if (failed !== null) {
+      app.loadNamed('CR90');
+      showError(`URL parameter scenario: ${failed}`);
+    }
   } catch (e) {
     app.loadNamed('CR90');
     showError(errorText(e));
@@ -373,6 +390,7 @@ async function main(): Promise<void> {
       layout: () => layout(),
       params: () => structuredClone(app.params),
       screenPosition: (pane: number, i: number) => app.screenPosition(pane, i),
+      worldToClient: (pane: number, x: number, y: number) => app.worldToClient(pane, x, y),
       frames: () => app.frames,
       firstFrameAt: () => app.firstFrameAt,
     },

@@ -135,7 +135,10 @@ export class Lab {
 
   drop(): void {
     if (!this.held) return;
-    for (const p of this.panes) p.sim.release(this.held.index);
+    for (const p of this.panes) {
+      p.sim.release(this.held.index);
+      p.refresh();
+    }
     this.held = null;
   }
 

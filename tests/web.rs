@@ -1,0 +1,102 @@
+//! The binding layer in a real browser (wasm-pack test --headless --chrome): every scenario loads
+//! and steps, state reads back, bad input throws an Error carrying the core's message.
+#![cfg(target_arch = "wasm32")]
+
+use dffp::wasm::{get_scenario, run, state_layout, Sim};
+use wasm_bindgen::JsValue;
+use wasm_bindgen_test::*;
+
+wasm_bindgen_test_configure!(run_in_browser);
+
+fn message(e: wasm_bindgen::JsError) -> String {
+    let v: JsValue = e.into();
+    js_sys::Error::from(v).message().into()
+}
+
+fn get(obj: &JsValue, key: &str) -> JsValue {
+    js_sys::Reflect::get(obj, &key.into()).unwrap()
+}
+
+#[wasm_bindgen_test]
+fn every_scenario_loads_steps_and_reads_back() {
+    let stride = get(&state_layout(), "stride").as_f64().unwrap() as usize;
+    for name in ["CR90", "SD45", "OD45", "HO", "TO", "3D"] {
+        for protocol in ["ffp", "dffp"] {
+            let scenario = get_scenario(name, None, None).unwrap();
+            let n = js_sys::Array::from(&get(&scenario, "drones")).length() as usize;
+            let mut sim = Sim::new(scenario, protocol, JsValue::UNDEFINED, 5.0).unwrap();
+            let before = sim.state();
+            sim.step(500);
+            let after = sim.state();
+            assert_eq!(after.len(), n * stride, "{name}");
+            assert!((sim.time() - 10.0).abs() < 1e-9);
+            assert!(after.iter().all(|v| v.is_finite()));
+            assert_ne!(before[1], after[1], "{name}: uav1 moved");
+        }
+    }
+}
+
+#[wasm_bindgen_test]
+fn drag_holds_a_drone() {
+    let mut sim = Sim::new(JsValue::from_str("CR90"), "dffp", JsValue::UNDEFINED, 5.0).unwrap();
+    sim.hold(0, 12.0, 34.0).unwrap();
+    sim.step(50);
+    let s = sim.state();
+    assert_eq!((s[0], s[1]), (12.0, 34.0));
+    sim.release(0);
+    sim.step(50);
+    assert_ne!(sim.state()[1], 34.0);
+    assert!(message(sim.hold(9, 0.0, 0.0).unwrap_err()).contains("no drone 9"));
+}
+
+#[wasm_bindgen_test]
+fn run_matches_the_native_core() {
+    let req = js_sys::JSON::parse(r#"{"scenario": "OD45", "protocol": "ffp"}"#).unwrap();
+    let r = run(req).unwrap();
+    let native = dffp::run(
+        &dffp::scenario::builtin("OD45").unwrap(),
+        dffp::Protocol::Ffp,
+        &dffp::Params::default(),
+        5,
+    )
+    .unwrap();
+    assert_eq!(get(&r, "mission_time_s").as_f64(), native.mission_time_s);
+    assert_eq!(
+        get(&r, "min_separation_m").as_f64(),
+        native.min_separation_m
+    );
+    assert_eq!(get(&r, "seed").as_f64(), Some(5.0));
+}
+
+#[wasm_bindgen_test]
+fn bad_input_throws_the_core_message() {
+    let e = Sim::new(JsValue::from_str("NOPE"), "dffp", JsValue::UNDEFINED, 5.0).unwrap_err();
+    assert!(message(e).starts_with("scenario: unknown scenario \"NOPE\""));
+    let e = Sim::new(JsValue::from_str("HO"), "magnet", JsValue::UNDEFINED, 5.0).unwrap_err();
+    assert_eq!(
+        message(e),
+        "protocol: unknown protocol \"magnet\" (expected none, ffp or dffp)"
+    );
+    let params = js_sys::JSON::parse(r#"{"dffp": {"dir_ratio": 2}}"#).unwrap();
+    let e = Sim::new(JsValue::from_str("HO"), "dffp", params, 5.0).unwrap_err();
+    assert_eq!(
+        message(e),
+        "params: dffp.dir_ratio: must be between 0 and 1 (got 2)"
+    );
+    let params = js_sys::JSON::parse(r#"{"dffp": {"alpha": "wide"}}"#).unwrap();
+    let e = Sim::new(JsValue::from_str("HO"), "dffp", params, 5.0).unwrap_err();
+    let m = message(e);
+    assert!(m.starts_with("params: dffp.alpha: "), "{m}");
+    let bad = js_sys::JSON::parse(r#"{"drones": [{"id": "a", "route": [[0, 0, 40]]}]}"#).unwrap();
+    let e = Sim::new(bad, "dffp", JsValue::UNDEFINED, 5.0).unwrap_err();
+    assert!(message(e).starts_with("drones[0].route: needs at least 2 points"));
+    match run(js_sys::JSON::parse(r#"{"scenario": "HO", "sneed": 3}"#).unwrap()) {
+        Ok(v) => panic!("accepted: {:?}", js_sys::JSON::stringify(&v)),
+        Err(e) => {
+            let m = message(e);
+            assert!(m.contains("unknown field `sneed`"), "{m}");
+        }
+    }
+    let e = get_scenario("random", Some(0), None).unwrap_err();
+    assert!(message(e).contains("at least 1 drone"));
+}
