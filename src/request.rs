@@ -120,15 +120,13 @@ mod tests {
         let e = crate::error::parse_json::<RunRequest>(r#"{"scenario": 3}"#).unwrap_err();
         assert!(e.message().starts_with("scenario: invalid type"), "{e}");
     }
-}
-#[cfg(test)]
-mod unknown_tests {
+
     #[test]
     fn unknown_top_level_field() {
-        let e = crate::error::parse_json::<super::RunRequest>(r#"{"scenario": "HO", "sneed": 3}"#);
+        let e = crate::error::parse_json::<RunRequest>(r#"{"scenario": "HO", "sneed": 3}"#);
         assert!(e.is_err(), "{e:?}");
         let v = serde_json::json!({"scenario": "HO", "sneed": 3});
-        let r: Result<super::RunRequest, _> = serde_path_to_error::deserialize(v);
+        let r: std::result::Result<RunRequest, _> = serde_path_to_error::deserialize(v);
         assert!(r.is_err(), "via Value: {r:?}");
     }
 }

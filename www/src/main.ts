@@ -98,12 +98,12 @@ class App {
     }
   }
 
-  private loadRandom(): void | null {
+  private loadRandom(): void {
     const n = Number(byId<HTMLInputElement>('random-n').value);
     const seed = Number(byId<HTMLInputElement>('random-seed').value);
-    if (!Number.isInteger(n) || n < 2 || n > 200) return showError(`random N: must be a whole number from 2 to 200 (got ${byId<HTMLInputElement>('random-n').value})`);
-    if (!Number.isInteger(seed) || seed < 0) return showError(`random seed: must be a whole number 0 or more (got ${byId<HTMLInputElement>('random-seed').value})`);
-    this.loadNamed('random', n, seed);
+    if (!Number.isInteger(n) || n < 2 || n > 200) return void showError(`random N: must be a whole number from 2 to 200 (got ${byId<HTMLInputElement>('random-n').value})`);
+    if (!Number.isInteger(seed) || seed < 0) return void showError(`random seed: must be a whole number 0 or more (got ${byId<HTMLInputElement>('random-seed').value})`);
+    void this.loadNamed('random', n, seed);
   }
 
   private async openFile(file: File | undefined): Promise<void> {

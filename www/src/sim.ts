@@ -101,8 +101,8 @@ export class Lab {
     for (let k = 0; k < n; k++) {
       const going = this.held !== null || !this.done;
       if (!going) break;
+      // The core keeps a held drone where grab/moveHeld put it; only the end-of-run stop differs.
       for (const p of this.panes) {
-        if (this.held) p.sim.hold(this.held.index, this.held.x, this.held.y);
         if (this.held) p.sim.stepAlways(1);
         else p.sim.step(1);
       }
