@@ -2,12 +2,14 @@
 //! number it prints comes from `dffp::sim` and `dffp::experiments`.
 
 use clap::{Parser, Subcommand};
-use dffp::experiments::{self, mean_min_separation, THESIS_TABLE_5_1, THESIS_TABLE_5_2};
-use dffp::scenario::{self, builtin_names, kml, random};
-use dffp::sim::{self, RunReport};
+use dffp::experiments::sweep::{self, SweepGrid, SweepResult};
+use dffp::experiments::{self, text};
+use dffp::request::resolve_run;
+use dffp::scenario::source::{is_file_name, parse_seed, ScenarioSource};
+use dffp::scenario::{self, random};
+use dffp::sim;
 use dffp::{Error, Params, Protocol, Result, Scenario, World};
 use std::io::{self, BufRead, Write};
-use std::path::Path;
 use std::process::ExitCode;
 use std::time::Instant;
 
@@ -27,9 +29,9 @@ struct Common {
     /// Parameters file (JSON, see `dffp params`); absent fields keep their defaults.
     #[arg(long, value_name = "FILE")]
     params: Option<String>,
-    /// Seed of the beacon noise, packet loss and random missions.
-    #[arg(long, default_value_t = random::DEFAULT_SEED)]
-    seed: u64,
+    /// Seed of the beacon noise, packet loss and random missions (0 to 2^53 - 1).
+    #[arg(long, default_value = "5")]
+    seed: String,
     /// Print JSON instead of a table.
     #[arg(long)]
     json: bool,
@@ -50,9 +52,9 @@ enum Cmd {
         /// Drones, for `random`.
         #[arg(long)]
         drones: Option<usize>,
-        /// Seed, for `random`.
-        #[arg(long, default_value_t = random::DEFAULT_SEED)]
-        seed: u64,
+        /// Seed, for `random` (0 to 2^53 - 1).
+        #[arg(long, default_value = "5")]
+        seed: String,
     },
     /// Print every parameter with its default, as a parameters file.
     Params,
@@ -123,354 +125,116 @@ fn load_params(path: &Option<String>) -> Result<Params> {
     }
 }
 
-fn file_stem(path: &str) -> String {
-    Path::new(path)
-        .file_stem()
-        .map(|s| s.to_string_lossy().into_owned())
-        .unwrap_or_else(|| "custom".into())
+/// `--scenario`: a file is read and parsed here (the only thing the CLI adds); a name is
+/// resolved by the core like the browser's.
+fn source(spec: &str) -> Result<ScenarioSource> {
+    if is_file_name(spec) {
+        let s = scenario::from_file(spec, &read_file(spec)?)?;
+        Ok(ScenarioSource::Inline(Box::new(s)))
+    } else {
+        Ok(ScenarioSource::Name(spec.to_string()))
+    }
 }
 
 fn load_scenario(spec: &str, drones: Option<usize>, seed: u64) -> Result<Scenario> {
-    let lower = spec.to_ascii_lowercase();
-    if lower.ends_with(".json") {
-        let mut s = Scenario::from_json(&read_file(spec)?).map_err(|e| e.context(spec))?;
-        if s.name == "custom" {
-            s.name = file_stem(spec);
-        }
-        Ok(s)
-    } else if lower.ends_with(".kml") {
-        let stem = file_stem(spec);
-        // ArduSim's own files import under their canonical names.
-        let name = scenario::builtin::ARDUSIM_FILES
-            .iter()
-            .find(|f| f.1.eq_ignore_ascii_case(&format!("{stem}.kml")))
-            .map(|f| f.0.to_string())
-            .unwrap_or(stem);
-        kml::import(&read_file(spec)?, &name).map_err(|e| e.context(spec))
-    } else {
-        if drones.is_some() && !lower.eq("random") {
-            return Err(Error::field(
-                "--drones",
-                "only applies to --scenario random",
-            ));
-        }
-        scenario::by_name(spec, drones, seed)
-    }
+    scenario::resolve(&source(spec)?, drones, seed)
 }
 
 fn json<T: serde::Serialize>(v: &T) -> String {
     serde_json::to_string(v).unwrap_or_default()
 }
 
-fn opt(v: Option<f64>, width: usize, prec: usize) -> String {
-    match v {
-        Some(x) => format!("{x:>width$.prec$}"),
-        None => format!("{:>width$}", "-"),
-    }
-}
-
-fn summary(r: &RunReport) -> String {
-    let mut s = format!(
-        "{} under {} (seed {}): {}\n  mission time {} s, baseline {} s, overhead {} s\n  minimum separation {} m, possible collisions {}\n",
-        r.scenario,
-        r.protocol,
-        r.seed,
-        if r.completed { "completed" } else { "NOT completed within the time limit" },
-        opt(r.mission_time_s, 0, 2),
-        opt(r.baseline_time_s, 0, 2),
-        opt(r.overhead_s, 0, 2),
-        opt(r.min_separation_m, 0, 2),
-        r.possible_collisions
-    );
-    if r.drones.len() <= 20 {
-        s.push_str("  drone       time s   path m   min sep m\n");
-        for d in &r.drones {
-            s.push_str(&format!(
-                "  {:<10} {} {:>8.1} {}\n",
-                d.id,
-                opt(d.time_s, 8, 2),
-                d.path_length_m,
-                opt(d.min_separation_m, 11, 2)
-            ));
-        }
-    }
-    s.trim_end().to_string()
-}
-
 fn cmd_run(spec: &str, protocol: &str, drones: Option<usize>, c: &Common) -> Result<()> {
-    let protocol = Protocol::parse(protocol)?;
-    let params = load_params(&c.params)?;
-    let s = load_scenario(spec, drones, c.seed)?;
-    let r = sim::run(&s, protocol, &params, c.seed)?;
-    out(&if c.json { json(&r) } else { summary(&r) });
+    let seed = parse_seed(&c.seed)?;
+    let r = resolve_run(
+        &source(spec)?,
+        protocol,
+        Some(load_params(&c.params)?),
+        Some(seed),
+        drones,
+    )?;
+    let report = sim::run(&r.scenario, r.protocol, &r.params, r.seed)?;
+    out(&if c.json {
+        json(&report)
+    } else {
+        text::run_summary(&report)
+    });
     Ok(())
 }
 
-fn cell(r: &RunReport) -> String {
-    if r.completed {
-        format!(
-            "{} {}",
-            opt(r.overhead_s, 7, 2),
-            opt(r.min_separation_m, 7, 2)
-        )
-    } else {
-        format!("{:>7} {}", "DNF", opt(r.min_separation_m, 7, 2))
-    }
-}
-
 fn cmd_table(c: &Common) -> Result<()> {
+    let seed = parse_seed(&c.seed)?;
     let params = load_params(&c.params)?;
-    let runs = experiments::table(&params, c.seed)?;
-    if c.json {
-        out(&json(&runs));
-        return Ok(());
-    }
-    out(&format!(
-        "Table 5.1 on this model (seed {}) | the thesis (ArduSim)",
-        c.seed
-    ));
-    out("          this model                                 | thesis");
-    out("scenario  base s |  FFP ST   min d | D-FFP ST  min d | base s |  FFP ST   min d | D-FFP ST  min d");
-    let mut sums = [0.0f64; 5];
-    let mut all = true;
-    for (k, row) in THESIS_TABLE_5_1.iter().enumerate() {
-        let (none, ffp, dffp) = (&runs[3 * k], &runs[3 * k + 1], &runs[3 * k + 2]);
-        out(&format!(
-            "{:<8} {} | {} | {} | {:>6.2} | {:>7.2} {:>7.2} | {:>7.2} {:>7.2}",
-            row.scenario,
-            opt(none.mission_time_s, 7, 2),
-            cell(ffp),
-            cell(dffp),
-            row.min_time_s,
-            row.ffp_overhead_s,
-            row.ffp_min_m,
-            row.dffp_overhead_s,
-            row.dffp_min_m
-        ));
-        match (
-            none.mission_time_s,
-            ffp.overhead_s,
-            ffp.min_separation_m,
-            dffp.overhead_s,
-            dffp.min_separation_m,
-        ) {
-            (Some(a), Some(b), Some(c2), Some(d), Some(e)) => {
-                for (s, v) in sums.iter_mut().zip([a, b, c2, d, e]) {
-                    *s += v / 5.0;
-                }
-            }
-            _ => all = false,
-        }
-    }
-    let t =
-        |f: fn(&experiments::ThesisRow) -> f64| THESIS_TABLE_5_1.iter().map(f).sum::<f64>() / 5.0;
-    let tf = t(|r| r.ffp_overhead_s);
-    let td = t(|r| r.dffp_overhead_s);
-    if all {
-        out(&format!(
-            "{:<8} {:>7.2} | {:>7.2} {:>7.2} | {:>7.2} {:>7.2} | {:>6.2} | {:>7.2} {:>7.2} | {:>7.2} {:>7.2}",
-            "mean",
-            sums[0],
-            sums[1],
-            sums[2],
-            sums[3],
-            sums[4],
-            t(|r| r.min_time_s),
-            tf,
-            t(|r| r.ffp_min_m),
-            td,
-            t(|r| r.dffp_min_m)
-        ));
-        out(&format!(
-            "D-FFP cuts the mean overhead by {:.1} % here ({:.1} % in the thesis).",
-            100.0 * (1.0 - sums[3] / sums[1]),
-            100.0 * (1.0 - td / tf)
-        ));
+    let runs = experiments::table(&params, seed)?;
+    out(&if c.json {
+        json(&runs)
     } else {
-        out("mean: not every run completed (DNF), so no mean row.");
-    }
-    let below: Vec<String> = runs
-        .iter()
-        .filter(|r| {
-            r.protocol != "none"
-                && r.min_separation_m
-                    .is_some_and(|m| m < params.metrics.collision_distance_m)
-        })
-        .map(|r| format!("{} {}", r.scenario, r.protocol))
-        .collect();
-    if !below.is_empty() {
-        out(&format!(
-            "Below the {} m collision distance: {} (see `dffp sweep` for settings that are not).",
-            params.metrics.collision_distance_m,
-            below.join(", ")
-        ));
-    }
+        text::table_5_1(&runs, seed, params.metrics.collision_distance_m)
+    });
     Ok(())
 }
 
 fn cmd_random(c: &Common) -> Result<()> {
+    let seed = parse_seed(&c.seed)?;
     let params = load_params(&c.params)?;
-    let runs = experiments::random_table(&params, c.seed)?;
-    if c.json {
-        out(&json(&runs));
-        return Ok(());
-    }
-    out(&format!(
-        "Table 5.2 on this model (D-FFP, seed {}) | the thesis (ArduSim)",
-        c.seed
-    ));
-    out("drones  total s  overhead s  mean min d  collisions | total s  mean min d  collisions");
-    for (r, (n, tt, tm, tc)) in runs.iter().zip(THESIS_TABLE_5_2) {
-        out(&format!(
-            "{:>6} {} {} {} {:>11} | {:>7.2} {:>11.2} {:>11}{}",
-            n,
-            opt(r.mission_time_s, 8, 2),
-            opt(r.overhead_s, 11, 2),
-            opt(mean_min_separation(r), 11, 2),
-            r.possible_collisions,
-            tt,
-            tm,
-            tc,
-            if r.completed {
-                ""
-            } else {
-                "   (did not complete)"
-            }
-        ));
-    }
+    let runs = experiments::random_table(&params, seed)?;
+    out(&if c.json {
+        json(&runs)
+    } else {
+        text::table_5_2(&runs, seed)
+    });
     Ok(())
 }
 
-/// Runs the sweep on all cores; the rows come back in grid order whatever the thread count.
-fn run_sweep(params: &Params, seed: u64) -> Result<(Vec<experiments::SweepRow>, f64)> {
+/// The table 4.1 sweep on every core, timed.
+fn run_sweep(params: &Params, seed: u64) -> Result<SweepResult> {
     let t0 = Instant::now();
-    let missions = experiments::sweep_missions(params, seed)?;
-    let settings = experiments::sweep_settings();
-    let threads = std::thread::available_parallelism()
-        .map(|n| n.get())
-        .unwrap_or(1)
-        .min(settings.len());
-    let chunk = settings.len().div_ceil(threads);
-    let results: Vec<Result<experiments::SweepRow>> = std::thread::scope(|s| {
-        let handles: Vec<_> = settings
-            .chunks(chunk)
-            .map(|part| {
-                let missions = &missions;
-                s.spawn(move || {
-                    part.iter()
-                        .map(|&st| experiments::sweep_setting(st, missions, params, seed))
-                        .collect::<Vec<_>>()
-                })
-            })
-            .collect();
-        handles
-            .into_iter()
-            .flat_map(|h| h.join().unwrap_or_default())
-            .collect()
-    });
-    let rows = results.into_iter().collect::<Result<Vec<_>>>()?;
-    if rows.len() != settings.len() {
-        return Err(Error::new("a sweep worker failed"));
+    let rows = sweep::sweep(
+        &SweepGrid::default(),
+        params,
+        seed,
+        sweep::default_threads(),
+    )?;
+    Ok(SweepResult::from_rows(rows, t0.elapsed().as_secs_f64()))
+}
+
+fn sweep_csv(result: &SweepResult) -> String {
+    let mut text = String::from("fr_dist,alpha,dir_factor,dir_ratio,mission,completed,mission_time_s,baseline_time_s,overhead_s,min_separation_m,possible_collisions\n");
+    for r in &result.ranked {
+        for m in &r.runs {
+            let f = |v: Option<f64>| v.map(|x| x.to_string()).unwrap_or_default();
+            text.push_str(&format!(
+                "{},{},{},{},{},{},{},{},{},{},{}\n",
+                r.setting.fr_dist,
+                r.setting.alpha,
+                r.setting.dir_factor,
+                r.setting.dir_ratio,
+                m.scenario,
+                m.completed,
+                f(m.mission_time_s),
+                f(m.baseline_time_s),
+                f(m.overhead_s),
+                f(m.min_separation_m),
+                m.possible_collisions
+            ));
+        }
     }
-    Ok((rows, t0.elapsed().as_secs_f64()))
+    text
 }
 
 fn cmd_sweep(c: &Common, csv: &Option<String>, top: usize) -> Result<()> {
+    let seed = parse_seed(&c.seed)?;
     let params = load_params(&c.params)?;
-    let (mut rows, wall) = run_sweep(&params, c.seed)?;
+    let result = run_sweep(&params, seed)?;
     if let Some(path) = csv {
-        let mut text = String::from("fr_dist,alpha,dir_factor,dir_ratio,mission,completed,mission_time_s,baseline_time_s,overhead_s,min_separation_m,possible_collisions\n");
-        for r in &rows {
-            for m in &r.runs {
-                let f = |v: Option<f64>| v.map(|x| x.to_string()).unwrap_or_default();
-                text.push_str(&format!(
-                    "{},{},{},{},{},{},{},{},{},{},{}\n",
-                    r.setting.fr_dist,
-                    r.setting.alpha,
-                    r.setting.dir_factor,
-                    r.setting.dir_ratio,
-                    m.scenario,
-                    m.completed,
-                    f(m.mission_time_s),
-                    f(m.baseline_time_s),
-                    f(m.overhead_s),
-                    f(m.min_separation_m),
-                    m.possible_collisions
-                ));
-            }
-        }
-        std::fs::write(path, text)
+        std::fs::write(path, sweep_csv(&result))
             .map_err(|e| Error::new(format!("{path}: cannot write ({e})")))?;
     }
-    experiments::rank(&mut rows);
-    let missions = rows.len() * experiments::SWEEP_MISSIONS.len();
-    if c.json {
-        #[derive(serde::Serialize)]
-        struct Out<'a> {
-            missions: usize,
-            wall_time_s: f64,
-            safe_settings: usize,
-            ranked: &'a [experiments::SweepRow],
-        }
-        let safe = rows.iter().filter(|r| r.safe).count();
-        out(&json(&Out {
-            missions,
-            wall_time_s: wall,
-            safe_settings: safe,
-            ranked: &rows,
-        }));
-        return Ok(());
-    }
-    let safe = rows.iter().filter(|r| r.safe).count();
-    out(&format!(
-        "Sweep of table 4.1: {} settings x {} missions = {missions} missions in {wall:.2} s wall time (ArduSim: 12.3 h).",
-        rows.len(),
-        experiments::SWEEP_MISSIONS.len()
-    ));
-    out(&format!(
-        "{safe} settings keep all four missions at or above {} m. Ranked by total overhead:",
-        params.metrics.collision_distance_m
-    ));
-    out("rank  fr_dist  alpha  dir_factor  dir_ratio  total ST s  min sep m  safe   CR90 / SD45 / OD45 / HO ST s");
-    for (k, r) in rows.iter().take(top).enumerate() {
-        let per: Vec<String> = r.runs.iter().map(|m| opt(m.overhead_s, 0, 2)).collect();
-        out(&format!(
-            "{:>4} {:>8} {:>6} {:>11} {:>10} {} {} {:>5}   {}",
-            k + 1,
-            r.setting.fr_dist,
-            r.setting.alpha,
-            r.setting.dir_factor,
-            r.setting.dir_ratio,
-            opt(r.total_overhead_s, 11, 2),
-            opt(r.min_separation_m, 10, 2),
-            if r.safe { "yes" } else { "no" },
-            per.join(" / ")
-        ));
-    }
-    let thesis = rows.iter().position(|r| {
-        r.setting
-            == experiments::Setting {
-                fr_dist: 70.0,
-                alpha: 30.0,
-                dir_factor: 6.0,
-                dir_ratio: 0.2,
-            }
+    out(&if c.json {
+        json(&result)
+    } else {
+        text::sweep(&result, top, params.metrics.collision_distance_m)
     });
-    if let Some(k) = thesis {
-        let r = &rows[k];
-        out(&format!(
-            "The thesis's choice (70, 30, 6, 0.2) ranks {} of {}: total ST {} s, min sep {} m, {}.",
-            k + 1,
-            rows.len(),
-            opt(r.total_overhead_s, 0, 2),
-            opt(r.min_separation_m, 0, 2),
-            if r.safe {
-                "safe"
-            } else {
-                "below 10 m or incomplete here"
-            }
-        ));
-    }
     Ok(())
 }
 
@@ -545,7 +309,7 @@ fn cmd_bench(as_json: bool, seconds: f64) -> Result<()> {
             real_time_factor: sim_s / wall,
         });
     }
-    let (_, sweep_wall) = run_sweep(&params, random::DEFAULT_SEED)?;
+    let sweep_wall = run_sweep(&params, random::DEFAULT_SEED)?.wall_time_s;
     if as_json {
         out(&json(
             &serde_json::json!({ "random_dffp": rows, "sweep_missions": 324, "sweep_wall_s": sweep_wall }),
@@ -570,34 +334,15 @@ fn cmd_bench(as_json: bool, seconds: f64) -> Result<()> {
 }
 
 fn cmd_scenarios(as_json: bool) -> Result<()> {
-    let list: Vec<Scenario> = builtin_names()
-        .iter()
-        .filter_map(|n| scenario::builtin(n))
-        .collect();
+    let list = scenario::builtin::catalog();
     if as_json {
-        #[derive(serde::Serialize)]
-        struct Item<'a> {
-            name: &'a str,
-            description: &'a str,
-            drones: usize,
-        }
-        let v: Vec<Item> = list
-            .iter()
-            .map(|s| Item {
-                name: &s.name,
-                description: &s.description,
-                drones: s.drones.len(),
-            })
-            .collect();
-        out(&json(&v));
+        out(&json(&list));
         return Ok(());
     }
     for s in &list {
         out(&format!(
             "{:<5} {} drone(s)  {}",
-            s.name,
-            s.drones.len(),
-            s.description
+            s.name, s.drones, s.description
         ));
     }
     out("random  N drones (--drones N --seed S), ArduSim's random area; or any .json / .kml file");
@@ -641,7 +386,9 @@ pub fn main() -> ExitCode {
             scenario,
             drones,
             seed,
-        } => load_scenario(scenario, *drones, *seed).map(|s| out(&s.to_json_pretty())),
+        } => parse_seed(seed)
+            .and_then(|seed| load_scenario(scenario, *drones, seed))
+            .map(|s| out(&s.to_json_pretty())),
         Cmd::Params => {
             out(&Params::default().to_json_pretty());
             Ok(())

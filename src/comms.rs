@@ -68,8 +68,11 @@ impl Channel {
 
     /// Broadcasts `sender`'s state at `tick`, adding Gaussian noise to each coordinate.
     pub fn send(&mut self, sender: usize, tick: u64, pos: DVec3, heading: f64, landed: bool) {
-        let seq = self.next_seq[sender];
-        self.next_seq[sender] += 1;
+        let Some(next) = self.next_seq.get_mut(sender) else {
+            return;
+        };
+        let seq = *next;
+        *next += 1;
         let pos = if self.sigma > 0.0 {
             let rng = self.noise.at(sender as u64, seq);
             let (a, b) = gaussian_pair(rng);
@@ -78,7 +81,9 @@ impl Channel {
         } else {
             pos
         };
-        let h = &mut self.histories[sender];
+        let Some(h) = self.histories.get_mut(sender) else {
+            return;
+        };
         h.push_back(Beacon {
             seq,
             sent_tick: tick,
@@ -97,21 +102,35 @@ impl Channel {
         }
     }
 
-    fn usable(&self, b: &Beacon, tick: u64) -> Option<bool> {
-        let arrival = b.sent_tick + self.latency_ticks;
-        if arrival > tick {
-            Some(false)
-        } else if tick - arrival > self.timeout_ticks {
-            None
-        } else {
-            Some(true)
-        }
+    /// The beacons `sender` has sent that some receiver may still use, oldest first.
+    fn history(&self, sender: usize) -> &VecDeque<Beacon> {
+        static NONE: VecDeque<Beacon> = VecDeque::new();
+        self.histories.get(sender).unwrap_or(&NONE)
     }
 
+    fn usable(&self, b: &Beacon, tick: u64) -> Option<bool> {
+        usable(b, tick, self.latency_ticks, self.timeout_ticks)
+    }
+}
+
+/// Whether beacon `b` is usable at `tick`: `Some(true)` if it has arrived and is not timed out,
+/// `Some(false)` if still on its way, `None` if timed out (and so is every older one).
+fn usable(b: &Beacon, tick: u64, latency_ticks: u64, timeout_ticks: u64) -> Option<bool> {
+    let arrival = b.sent_tick + latency_ticks;
+    if arrival > tick {
+        Some(false)
+    } else if tick - arrival > timeout_ticks {
+        None
+    } else {
+        Some(true)
+    }
+}
+
+impl Channel {
     /// The newest beacon of `sender` that has arrived anywhere by `tick` and is not timed out;
     /// what every receiver hears when nothing is lost.
     pub fn newest_delivered(&self, sender: usize, tick: u64) -> Option<&Beacon> {
-        for b in self.histories[sender].iter().rev() {
+        for b in self.history(sender).iter().rev() {
             match self.usable(b, tick) {
                 Some(true) => return Some(b),
                 Some(false) => continue,
@@ -131,7 +150,7 @@ impl Channel {
             return 0.0;
         };
         let mut spread: f64 = 0.0;
-        for b in self.histories[sender].iter().rev() {
+        for b in self.history(sender).iter().rev() {
             match self.usable(b, tick) {
                 Some(true) => spread = spread.max((b.pos - reference.pos).length()),
                 Some(false) => continue,
@@ -148,12 +167,12 @@ impl Channel {
             return self.newest_delivered(sender, tick).copied();
         }
         let stream = ((sender as u64) << 32) | receiver as u64;
-        for i in (0..self.histories[sender].len()).rev() {
-            let b = self.histories[sender][i];
-            match self.usable(&b, tick) {
+        let history = self.histories.get(sender)?;
+        for b in history.iter().rev() {
+            match usable(b, tick, self.latency_ticks, self.timeout_ticks) {
                 Some(true) => {
                     if uniform(self.loss_streams.at(stream, b.seq)) >= self.loss {
-                        return Some(b);
+                        return Some(*b);
                     }
                 }
                 Some(false) => continue,

@@ -6,8 +6,10 @@
 //! - the D-FFP lobe: [`protocol::dffp::lobe`]; FFP: [`protocol::ffp::repulsion`];
 //!   the shared distance falloff: [`protocol::gamma`]
 //! - the drone: [`drone::Multicopter`]; beacons: [`comms::Channel`]
-//! - scenarios: [`scenario`]; a run: [`sim::World`], [`sim::run`]; metrics: [`metrics`]
+//! - scenarios: [`scenario`] (from a name, an object or a file: [`scenario::source`]);
+//!   a run: [`sim::World`], [`sim::run`]; metrics: [`metrics`]
 //! - the thesis's experiments (tables 5.1, 5.2, the 4.1 sweep): [`experiments`]
+//! - one control step by hand: [`step`]; the browser's one-call run: [`request`]
 //!
 //! The core has no browser or WebAssembly code; `wasm.rs` wraps it for the lab. All
 //! transcendental maths goes through `libm`, so native and WebAssembly agree to the bit.

@@ -6,16 +6,18 @@
 
 use crate::error::{finite, in_range, non_negative, parse_json, positive, Error, Result};
 use serde::{Deserialize, Serialize};
+use ts_rs::TS;
 
 /// The format tag a parameters file may carry.
 pub const PARAMS_FORMAT: &str = "dffp-params/1";
 
 /// All parameters of a run.
-#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize, TS)]
 #[serde(default, deny_unknown_fields)]
 pub struct Params {
     /// Optional format tag; when present it must be `dffp-params/1`.
     #[serde(skip_serializing_if = "Option::is_none")]
+    #[ts(optional)]
     pub format: Option<String>,
     /// The omnidirectional protocol's field.
     pub ffp: FfpParams,
@@ -32,7 +34,7 @@ pub struct Params {
 }
 
 /// FFP: gamma(d) = 1 inside `fr_dist`, falling as 1 - ((d - fr_dist)/alpha)^2 to 0 at fr_dist + alpha.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, TS)]
 #[serde(default, deny_unknown_fields)]
 pub struct FfpParams {
     /// Full-repulsion radius, m. 40 m: ArduSim magnetics `frd`.
@@ -51,7 +53,7 @@ impl Default for FfpParams {
 }
 
 /// D-FFP: gamma(d) times max(F1, F2) with the cos(dir_factor * theta) lobe and the dir_ratio floor.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, TS)]
 #[serde(default, deny_unknown_fields)]
 pub struct DffpParams {
     /// Full-repulsion radius, m. 70 m: the thesis's tuned value (section 4.3.3).
@@ -88,7 +90,7 @@ impl Default for DffpParams {
 }
 
 /// The control loop common to both protocols.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, TS)]
 #[serde(default, deny_unknown_fields)]
 pub struct ControlParams {
     /// Speed cap of the command, m/s. 10 m/s as the thesis's missions.
@@ -116,7 +118,7 @@ impl Default for ControlParams {
 }
 
 /// The kinematic multicopter's limits (ArduCopter stock values).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, TS)]
 #[serde(default, deny_unknown_fields)]
 pub struct DroneParams {
     /// Horizontal acceleration limit, m/s^2. 2.5: WPNAV_ACCEL 250 cm/s^2.
@@ -147,7 +149,7 @@ impl Default for DroneParams {
 }
 
 /// Beacons between drones.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, TS)]
 #[serde(default, deny_unknown_fields)]
 pub struct CommsParams {
     /// Beacon period, s. 0.2 s: ArduSim's beaconingTime 200 ms.
@@ -176,7 +178,7 @@ impl Default for CommsParams {
 }
 
 /// Thresholds for the metrics.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, TS)]
 #[serde(default, deny_unknown_fields)]
 pub struct MetricsParams {
     /// Two airborne drones closer than this are a possible collision, m. 10 m: ArduSim's threshold.
@@ -293,34 +295,64 @@ impl Params {
             .max(0.0) as u64
     }
 
+    /// The number at a dotted path (`dffp.fr_dist`), or `None` when there is no such parameter.
+    /// Every numeric field is here (a test checks it against the serialised form); a plain
+    /// match, because a trip through `serde_json::Value` cost the page 5 KB for two lookups.
+    fn slot(&mut self, path: &str) -> Option<&mut f64> {
+        let (f, d, c, m, k) = (
+            &mut self.ffp,
+            &mut self.dffp,
+            &mut self.control,
+            &mut self.drone,
+            &mut self.comms,
+        );
+        Some(match path {
+            "ffp.fr_dist" => &mut f.fr_dist,
+            "ffp.alpha" => &mut f.alpha,
+            "dffp.fr_dist" => &mut d.fr_dist,
+            "dffp.alpha" => &mut d.alpha,
+            "dffp.dir_factor" => &mut d.dir_factor,
+            "dffp.dir_ratio" => &mut d.dir_ratio,
+            "dffp.floor_min" => &mut d.floor_min,
+            "dffp.ceiling_max" => &mut d.ceiling_max,
+            "dffp.limit_margin" => &mut d.limit_margin,
+            "dffp.altitude_band" => &mut d.altitude_band,
+            "control.max_speed" => &mut c.max_speed,
+            "control.t_dist" => &mut c.t_dist,
+            "control.repulsion_gain" => &mut c.repulsion_gain,
+            "control.waypoint_radius" => &mut c.waypoint_radius,
+            "control.period_s" => &mut c.period_s,
+            "drone.accel_h" => &mut m.accel_h,
+            "drone.climb_rate" => &mut m.climb_rate,
+            "drone.descent_rate" => &mut m.descent_rate,
+            "drone.accel_z" => &mut m.accel_z,
+            "drone.yaw_rate_deg_s" => &mut m.yaw_rate_deg_s,
+            "drone.physics_dt_s" => &mut m.physics_dt_s,
+            "comms.beacon_period_s" => &mut k.beacon_period_s,
+            "comms.timeout_s" => &mut k.timeout_s,
+            "comms.loss" => &mut k.loss,
+            "comms.latency_s" => &mut k.latency_s,
+            "comms.noise_sigma_m" => &mut k.noise_sigma_m,
+            "metrics.collision_distance_m" => &mut self.metrics.collision_distance_m,
+            _ => return None,
+        })
+    }
+
     /// Reads one parameter by its dotted path (`dffp.fr_dist`), for the lab's sliders.
     pub fn get(&self, path: &str) -> Result<f64> {
-        let v = serde_json::to_value(self).map_err(|e| Error::new(e.to_string()))?;
-        let mut cur = &v;
-        for part in path.split('.') {
-            cur = cur
-                .get(part)
-                .ok_or_else(|| Error::field(path, "no such parameter"))?;
-        }
-        cur.as_f64()
-            .ok_or_else(|| Error::field(path, "is not a number"))
+        self.clone()
+            .slot(path)
+            .map(|v| *v)
+            .ok_or_else(|| Error::field(path, "no such parameter"))
     }
 
     /// Sets one parameter by its dotted path and checks the result; on error `self` is unchanged.
     pub fn set(&mut self, path: &str, value: f64) -> Result<()> {
         finite(path, value)?;
-        let mut v = serde_json::to_value(&*self).map_err(|e| Error::new(e.to_string()))?;
-        let mut cur = &mut v;
-        for part in path.split('.') {
-            cur = cur
-                .get_mut(part)
-                .ok_or_else(|| Error::field(path, "no such parameter"))?;
-        }
-        if !cur.is_number() {
-            return Err(Error::field(path, "is not a number"));
-        }
-        *cur = serde_json::json!(value);
-        let next: Params = serde_json::from_value(v).map_err(|e| Error::field(path, e))?;
+        let mut next = self.clone();
+        *next
+            .slot(path)
+            .ok_or_else(|| Error::field(path, "no such parameter"))? = value;
         next.validate()?;
         *self = next;
         Ok(())
@@ -344,7 +376,7 @@ impl Params {
 }
 
 /// One slider of the lab: a parameter's path, label, unit and sensible range.
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone, Serialize, TS)]
 pub struct ParamInfo {
     /// Dotted path, as [`Params::get`] takes.
     pub path: &'static str,
@@ -459,5 +491,31 @@ mod tests {
         assert!(p.set("dffp.dir_factor", 0.0).is_err());
         assert_eq!(p.dffp.dir_factor, 4.0);
         assert!(p.set("dffp.nope", 1.0).is_err());
+    }
+
+    #[test]
+    fn every_number_has_a_path() {
+        // The serialised form lists every field: each number in it must be reachable by path.
+        fn leaves(prefix: &str, v: &serde_json::Value, out: &mut Vec<(String, f64)>) {
+            if let Some(obj) = v.as_object() {
+                for (k, v) in obj {
+                    let path = if prefix.is_empty() {
+                        k.clone()
+                    } else {
+                        format!("{prefix}.{k}")
+                    };
+                    leaves(&path, v, out);
+                }
+            } else if let Some(x) = v.as_f64() {
+                out.push((prefix.to_string(), x));
+            }
+        }
+        let p = Params::default();
+        let mut all = Vec::new();
+        leaves("", &serde_json::to_value(&p).unwrap(), &mut all);
+        assert!(all.len() >= 27);
+        for (path, value) in all {
+            assert_eq!(p.get(&path).unwrap(), value, "{path}");
+        }
     }
 }

@@ -1,47 +1,15 @@
 //! `dffp.run({scenario, protocol, params?, seed?, drones?})`: the browser's one-call run, with the
-//! command line's defaults, so that both print the same object for the same run.
+//! command line's defaults, resolved by the same core functions, so that both print the same
+//! object for the same run.
 
 use crate::error::{Error, Result};
 use crate::params::Params;
 use crate::protocol::Protocol;
-use crate::scenario::{by_name, random, Scenario};
+use crate::scenario::random::DEFAULT_SEED;
+use crate::scenario::source::{resolve, seed_from_f64, ScenarioSource};
+use crate::scenario::Scenario;
 use crate::sim::{run, RunReport};
-use serde::de::{self, Deserializer, MapAccess, Visitor};
 use serde::Deserialize;
-use std::fmt;
-
-/// A scenario given by name (`"CR90"`, `"random"`) or inline as a `dffp-scenario/1` object.
-#[derive(Debug, Clone, PartialEq)]
-pub enum ScenarioArg {
-    /// A built-in name or `random`.
-    Name(String),
-    /// A scenario object.
-    Inline(Box<Scenario>),
-}
-
-impl<'de> Deserialize<'de> for ScenarioArg {
-    fn deserialize<D: Deserializer<'de>>(d: D) -> std::result::Result<Self, D::Error> {
-        struct V;
-        impl<'de> Visitor<'de> for V {
-            type Value = ScenarioArg;
-            fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
-                f.write_str("a scenario name or a scenario object")
-            }
-            fn visit_str<E: de::Error>(self, s: &str) -> std::result::Result<ScenarioArg, E> {
-                Ok(ScenarioArg::Name(s.to_string()))
-            }
-            fn visit_map<A: MapAccess<'de>>(
-                self,
-                map: A,
-            ) -> std::result::Result<ScenarioArg, A::Error> {
-                // Keeps the inner field's own error ("unknown field `x`"), which an untagged enum would lose.
-                let s = Scenario::deserialize(de::value::MapAccessDeserializer::new(map))?;
-                Ok(ScenarioArg::Inline(Box::new(s)))
-            }
-        }
-        d.deserialize_any(V)
-    }
-}
 
 fn default_protocol() -> String {
     "dffp".to_string()
@@ -52,51 +20,80 @@ fn default_protocol() -> String {
 #[serde(deny_unknown_fields)]
 pub struct RunRequest {
     /// The scenario.
-    pub scenario: ScenarioArg,
+    pub scenario: ScenarioSource,
     /// `none`, `ffp` or `dffp`.
     #[serde(default = "default_protocol")]
     pub protocol: String,
     /// Parameters; absent fields keep their defaults.
     #[serde(default)]
     pub params: Option<Params>,
-    /// Seed (default 5, as the command line).
+    /// Seed (default 5, as the command line); a JavaScript number, checked as the CLI checks it.
     #[serde(default)]
-    pub seed: Option<u64>,
+    pub seed: Option<f64>,
     /// Drones, for `random`.
     #[serde(default)]
     pub drones: Option<usize>,
 }
 
+/// A run's inputs, resolved and checked.
+#[derive(Debug, Clone)]
+pub struct Resolved {
+    /// The scenario to fly.
+    pub scenario: Scenario,
+    /// The protocol of the cooperating drones.
+    pub protocol: Protocol,
+    /// The parameters, checked.
+    pub params: Params,
+    /// The seed of the noise, the loss and a random mission.
+    pub seed: u64,
+}
+
+/// Resolves a run's inputs the one way the command line, `dffp.run` and the live page share:
+/// the protocol by name, the seed (default 5), the parameters (checked; default when absent),
+/// then the scenario from its source with the drone count and seed.
+pub fn resolve_run(
+    source: &ScenarioSource,
+    protocol: &str,
+    params: Option<Params>,
+    seed: Option<u64>,
+    drones: Option<usize>,
+) -> Result<Resolved> {
+    let protocol = Protocol::parse(protocol)?;
+    let seed = seed.unwrap_or(DEFAULT_SEED);
+    let params = params.unwrap_or_default();
+    params.validate().map_err(|e| e.context("params"))?;
+    let scenario = resolve(source, drones, seed)?;
+    Ok(Resolved {
+        scenario,
+        protocol,
+        params,
+        seed,
+    })
+}
+
 impl RunRequest {
     /// The scenario, protocol, parameters and seed this request stands for.
-    pub fn resolve(&self) -> Result<(Scenario, Protocol, Params, u64)> {
-        let seed = self.seed.unwrap_or(random::DEFAULT_SEED);
-        let protocol = Protocol::parse(&self.protocol)?;
-        let params = self.params.clone().unwrap_or_default();
-        params.validate().map_err(|e| e.context("params"))?;
-        let scenario = match &self.scenario {
-            ScenarioArg::Name(n) => {
-                if self.drones.is_some() && !n.eq_ignore_ascii_case("random") {
-                    return Err(Error::field(
-                        "drones",
-                        "only applies to scenario \"random\"",
-                    ));
-                }
-                by_name(n, self.drones, seed)?
-            }
-            ScenarioArg::Inline(s) => {
-                s.validate().map_err(|e| e.context("scenario"))?;
-                (**s).clone()
-            }
-        };
-        Ok((scenario, protocol, params, seed))
+    pub fn resolve(&self) -> Result<Resolved> {
+        let seed = self.seed.map(seed_from_f64).transpose()?;
+        resolve_run(
+            &self.scenario,
+            &self.protocol,
+            self.params.clone(),
+            seed,
+            self.drones,
+        )
     }
 
     /// Flies the run, baseline included.
     pub fn execute(&self) -> Result<RunReport> {
-        let (s, p, params, seed) = self.resolve()?;
-        run(&s, p, &params, seed)
+        let r = self.resolve()?;
+        run(&r.scenario, r.protocol, &r.params, r.seed)
     }
+}
+
+/// Parses a request's JSON text (the binding hands over `JSON.stringify` of the argument).
+pub fn parse_request(text: &str) -> Result<RunRequest> {
+    crate::error::parse_json(text).map_err(|e: Error| e.context("run"))
 }
 
 #[cfg(test)]
@@ -107,12 +104,12 @@ mod tests {
     fn names_objects_and_errors() {
         let r: RunRequest =
             crate::error::parse_json(r#"{"scenario": "HO", "protocol": "ffp"}"#).unwrap();
-        assert_eq!(r.resolve().unwrap().3, 5);
+        assert_eq!(r.resolve().unwrap().seed, 5);
         let r: RunRequest = crate::error::parse_json(
             r#"{"scenario": {"drones": [{"id": "a", "route": [[0,0,40],[50,0,40]]}]}}"#,
         )
         .unwrap();
-        assert!(matches!(r.scenario, ScenarioArg::Inline(_)));
+        assert!(matches!(r.scenario, ScenarioSource::Inline(_)));
         assert!(r.execute().unwrap().completed);
         let e = crate::error::parse_json::<RunRequest>(r#"{"scenario": {"drones": [], "zzz": 1}}"#)
             .unwrap_err();
@@ -122,11 +119,23 @@ mod tests {
     }
 
     #[test]
+    fn seeds_are_checked_as_on_the_command_line() {
+        for bad in ["-1", "0.5", "1e300"] {
+            let r: RunRequest =
+                crate::error::parse_json(&format!(r#"{{"scenario": "HO", "seed": {bad}}}"#))
+                    .unwrap();
+            let e = r.resolve().unwrap_err();
+            assert!(
+                e.message()
+                    .starts_with("seed: must be a whole number from 0 to 2^53 - 1"),
+                "{e}"
+            );
+        }
+    }
+
+    #[test]
     fn unknown_top_level_field() {
-        let e = crate::error::parse_json::<RunRequest>(r#"{"scenario": "HO", "sneed": 3}"#);
-        assert!(e.is_err(), "{e:?}");
-        let v = serde_json::json!({"scenario": "HO", "sneed": 3});
-        let r: std::result::Result<RunRequest, _> = serde_path_to_error::deserialize(v);
-        assert!(r.is_err(), "via Value: {r:?}");
+        let e = parse_request(r#"{"scenario": "HO", "sneed": 3}"#).unwrap_err();
+        assert!(e.message().contains("unknown field `sneed`"), "{e}");
     }
 }

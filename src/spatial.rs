@@ -3,6 +3,9 @@
 //!
 //! Hand-written because it is a counting sort and a loop (about 60 lines), and a tree crate
 //! would be rebuilt 50 times per simulated second for no gain at these sizes.
+// Indexing stays in the counting sort: every cell key is clamped into range where it is
+// computed (`min(n - 1)`), and this runs for every drone 50 times per simulated second.
+#![allow(clippy::indexing_slicing)]
 
 /// Items bucketed by (x, y) cell; `query` returns every item whose cell overlaps the square.
 #[derive(Debug, Clone, Default)]
@@ -74,6 +77,12 @@ impl Grid {
     /// Appends to `out` every item in the cells that overlap the square of half-side `r`
     /// around (x, y). A superset of the items within distance `r`; the caller measures.
     pub fn query(&self, x: f64, y: f64, r: f64, out: &mut Vec<u32>) {
+        self.visit(x, y, r, |id| out.push(id));
+    }
+
+    /// Calls `f` with every item in the cells that overlap the square of half-side `r` around
+    /// (x, y), cell row by cell row; like [`Grid::query`] without a buffer.
+    pub fn visit(&self, x: f64, y: f64, r: f64, mut f: impl FnMut(u32)) {
         if self.nx == 0 {
             return;
         }
@@ -92,9 +101,13 @@ impl Grid {
         };
         for cy in cy0..=cy1 {
             let row = cy * self.nx;
-            let a = self.starts[row + cx0] as usize;
-            let b = self.starts[row + cx1 + 1] as usize;
-            out.extend_from_slice(&self.items[a..b]);
+            let (Some(&a), Some(&b)) = (self.starts.get(row + cx0), self.starts.get(row + cx1 + 1))
+            else {
+                continue;
+            };
+            for &id in self.items.get(a as usize..b as usize).unwrap_or_default() {
+                f(id);
+            }
         }
     }
 }

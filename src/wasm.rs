@@ -1,17 +1,23 @@
 //! The WebAssembly binding: thin `#[wasm_bindgen]` handles around the core, nothing else.
 //!
-//! Scenarios and parameters cross once, through serde-wasm-bindgen; each frame's state crosses as
-//! one `Float64Array` (one copy of [`World::write_state`]'s buffer). Every error reaches JavaScript
-//! as a thrown `Error` carrying the core's one-line message.
+//! Scenarios and parameters cross once, as JSON text parsed by the command line's own parser
+//! (so an unknown field is an error here too, with the same message). Each frame's state stays in
+//! WASM memory: `refresh()` writes it and JavaScript reads it through a `Float64Array` view at
+//! `statePtr()`, so a frame costs no copy and no allocation. Every error reaches JavaScript as a
+//! thrown `Error` carrying the core's one-line message.
 #![allow(missing_docs)]
 
-use crate::error::Error;
+use crate::error::{parse_json, Error};
 use crate::params::{slider_params, Params};
 use crate::protocol::dffp::iso_line;
-use crate::protocol::Protocol;
-use crate::request::{RunRequest, ScenarioArg};
-use crate::scenario::{builtin, builtin_names, kml, Scenario};
-use crate::sim::{baseline_time, layout, World};
+use crate::request::{parse_request, resolve_run};
+use crate::scenario::builtin::catalog;
+use crate::scenario::kml::Placemark;
+use crate::scenario::source::{
+    from_json_file, from_kml_placemarks, resolve, seed_from_f64, ScenarioSource,
+};
+use crate::scenario::Scenario;
+use crate::sim::{baseline_time, World};
 use serde::de::DeserializeOwned;
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
@@ -20,18 +26,19 @@ fn js_err(e: Error) -> JsError {
     JsError::new(e.message())
 }
 
-fn from_js<T: DeserializeOwned>(v: JsValue, what: &str) -> Result<T, JsError> {
+fn json_text(v: &JsValue, what: &str) -> Result<String, JsError> {
     if v.is_undefined() || v.is_function() || v.is_symbol() {
         return Err(js_err(Error::new(format!(
             "{what}: missing or not a JSON value"
         ))));
     }
-    // Through JSON text, parsed by the same code as the CLI's files: serde-wasm-bindgen reads only
-    // a struct's known keys, so an unknown field would pass silently, and the messages would differ.
-    let text = js_sys::JSON::stringify(&v)
+    let text = js_sys::JSON::stringify(v)
         .map_err(|_| js_err(Error::new(format!("{what}: cannot be read as JSON"))))?;
-    let text: String = text.into();
-    crate::error::parse_json(&text).map_err(|e| js_err(e.context(what)))
+    Ok(text.into())
+}
+
+fn from_js<T: DeserializeOwned>(v: JsValue, what: &str) -> Result<T, JsError> {
+    parse_json(&json_text(&v, what)?).map_err(|e| js_err(e.context(what)))
 }
 
 fn to_js<T: Serialize + ?Sized>(v: &T) -> JsValue {
@@ -49,9 +56,14 @@ fn params_from(v: JsValue) -> Result<Params, JsError> {
     Ok(p)
 }
 
+fn seed_from(v: Option<f64>) -> Result<Option<u64>, JsError> {
+    v.map(seed_from_f64).transpose().map_err(js_err)
+}
+
 #[wasm_bindgen(start)]
 fn start() {
-    // The core never panics on any input; if it ever did, say so in the console, on one line.
+    // The core never panics on any input; if it ever did, say so in the console, on one line
+    // (the page then shows its own message with a reset button).
     std::panic::set_hook(Box::new(|info| {
         web_sys::console::error_1(&format!("dffp internal error: {info}").into());
     }));
@@ -62,57 +74,64 @@ pub fn version() -> String {
     crate::VERSION.to_string()
 }
 
-#[derive(Serialize)]
-struct ScenarioInfo {
-    name: String,
-    description: String,
-    drones: usize,
-}
-
 /// The built-in scenarios: `[{name, description, drones}]`.
 #[wasm_bindgen]
 pub fn scenarios() -> JsValue {
-    let v: Vec<ScenarioInfo> = builtin_names()
-        .iter()
-        .filter_map(|n| builtin(n))
-        .map(|s| ScenarioInfo {
-            name: s.name.clone(),
-            description: s.description.clone(),
-            drones: s.drones.len(),
-        })
-        .collect();
-    to_js(&v)
+    to_js(&catalog())
 }
 
-/// A scenario object: a built-in name, or `random` with `drones` and `seed`.
+/// A scenario object: a built-in name, or `random` with `drones` and `seed` (as the CLI resolves it).
 #[wasm_bindgen(js_name = getScenario)]
 pub fn get_scenario(
     name: &str,
     drones: Option<u32>,
     seed: Option<f64>,
 ) -> Result<JsValue, JsError> {
-    let seed = seed.unwrap_or(crate::scenario::random::DEFAULT_SEED as f64);
-    if !(seed.is_finite() && seed >= 0.0 && seed.fract() == 0.0 && seed <= 9_007_199_254_740_991.0)
-    {
-        return Err(js_err(Error::field(
-            "seed",
-            format!("must be a whole number from 0 to 2^53 - 1 (got {seed})"),
-        )));
-    }
-    let s =
-        crate::scenario::by_name(name, drones.map(|d| d as usize), seed as u64).map_err(js_err)?;
+    let seed = seed_from(seed)?.unwrap_or(crate::scenario::random::DEFAULT_SEED);
+    let s = resolve(
+        &ScenarioSource::Name(name.to_string()),
+        drones.map(|d| d as usize),
+        seed,
+    )
+    .map_err(js_err)?;
     Ok(to_js(&s))
 }
 
-/// Imports KML text (from a file the user dropped) as a scenario object.
-#[wasm_bindgen(js_name = importKml)]
-pub fn import_kml(text: &str, name: &str) -> Result<JsValue, JsError> {
-    kml::import(text, name)
+/// A scenario from a `dffp-scenario/1` JSON file's text (a file the user opened or dropped),
+/// exactly as `dffp run --scenario FILE.json` reads it.
+#[wasm_bindgen(js_name = scenarioFromJsonFile)]
+pub fn scenario_from_json_file(file_name: &str, text: &str) -> Result<JsValue, JsError> {
+    from_json_file(file_name, text)
         .map(|s| to_js(&s))
-        .map_err(|e| js_err(e.context(name)))
+        .map_err(js_err)
 }
 
-/// Checks a scenario object (e.g. a dropped JSON file) and returns it with its defaults filled in.
+/// One Placemark as the page's XML reader hands it over.
+#[derive(serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+struct PlacemarkIn {
+    name: Option<String>,
+    coordinates: Option<String>,
+}
+
+/// A scenario from a KML file's placemarks `[{name, coordinates}]`, read by the browser's XML
+/// parser (www/src/kml.ts): the same projection and names as `dffp run --scenario FILE.kml`.
+#[wasm_bindgen(js_name = scenarioFromPlacemarks)]
+pub fn scenario_from_placemarks(file_name: &str, placemarks: JsValue) -> Result<JsValue, JsError> {
+    let list: Vec<PlacemarkIn> = from_js(placemarks, file_name)?;
+    let list: Vec<Placemark> = list
+        .into_iter()
+        .map(|p| Placemark {
+            name: p.name,
+            coordinates: p.coordinates,
+        })
+        .collect();
+    from_kml_placemarks(file_name, &list)
+        .map(|s| to_js(&s))
+        .map_err(js_err)
+}
+
+/// Checks a scenario object and returns it with its defaults filled in.
 #[wasm_bindgen(js_name = checkScenario)]
 pub fn check_scenario(scenario: JsValue) -> Result<JsValue, JsError> {
     let s: Scenario = from_js(scenario, "scenario")?;
@@ -126,58 +145,20 @@ pub fn default_params() -> JsValue {
     to_js(&Params::default())
 }
 
+/// Checks a parameters object and returns it with its defaults filled in.
+#[wasm_bindgen(js_name = checkParams)]
+pub fn check_params(params: JsValue) -> Result<JsValue, JsError> {
+    params_from(params).map(|p| to_js(&p))
+}
+
 /// The lab's sliders: `[{path, label, unit, min, max, step, default}]`.
 #[wasm_bindgen]
 pub fn sliders() -> JsValue {
     to_js(&slider_params())
 }
 
-#[derive(Serialize)]
-struct Layout {
-    stride: usize,
-    x: usize,
-    vx: usize,
-    heading: usize,
-    status: usize,
-    held: usize,
-    floor: usize,
-    ceiling: usize,
-    attraction: usize,
-    repulsion: usize,
-    command: usize,
-    waypoint: usize,
-    min_sep: usize,
-    avoids: usize,
-    violating: usize,
-    nearest: usize,
-}
-
-/// Offsets into the per-frame state array.
-#[wasm_bindgen(js_name = stateLayout)]
-pub fn state_layout() -> JsValue {
-    use layout::*;
-    to_js(&Layout {
-        stride: STRIDE,
-        x: X,
-        vx: VX,
-        heading: HEADING,
-        status: STATUS,
-        held: HELD,
-        floor: FLOOR,
-        ceiling: CEILING,
-        attraction: ATTRACTION,
-        repulsion: REPULSION,
-        command: COMMAND,
-        waypoint: WAYPOINT,
-        min_sep: MIN_SEP,
-        avoids: AVOIDS,
-        violating: VIOLATING,
-        nearest: NEAREST,
-    })
-}
-
 /// One iso-line of the D-FFP field for `params`, in the drone's frame (x right, y forward, m),
-/// flattened as [x0, y0, x1, y1, ...].
+/// flattened as [x0, y0, x1, y1, ...]; at most 4096 samples whatever is asked.
 #[wasm_bindgen(js_name = isoLine)]
 pub fn iso_line_js(level: f64, params: JsValue, samples: u32) -> Result<Vec<f64>, JsError> {
     let p = params_from(params)?;
@@ -190,7 +171,7 @@ pub fn iso_line_js(level: f64, params: JsValue, samples: u32) -> Result<Vec<f64>
 /// `dffp run --json` in the browser: the same object, the same numbers.
 #[wasm_bindgen]
 pub fn run(request: JsValue) -> Result<JsValue, JsError> {
-    let r: RunRequest = from_js(request, "run")?;
+    let r = parse_request(&json_text(&request, "run")?).map_err(js_err)?;
     r.execute().map(|rep| to_js(&rep)).map_err(js_err)
 }
 
@@ -203,7 +184,8 @@ pub fn baseline_time_js(
 ) -> Result<Option<f64>, JsError> {
     let s: Scenario = from_js(scenario, "scenario")?;
     let p = params_from(params)?;
-    baseline_time(&s, &p, seed as u64).map_err(js_err)
+    let seed = seed_from_f64(seed).map_err(js_err)?;
+    baseline_time(&s, &p, seed).map_err(js_err)
 }
 
 /// A live simulation for one pane.
@@ -216,7 +198,8 @@ pub struct Sim {
 
 #[wasm_bindgen]
 impl Sim {
-    /// `scenario`: a scenario object or a name; `protocol`: none, ffp or dffp.
+    /// `scenario`: a scenario object or a name; `protocol`: none, ffp or dffp; `seed`: a whole
+    /// number from 0 to 2^53 - 1. Resolved exactly as `dffp run` resolves its arguments.
     #[wasm_bindgen(constructor)]
     pub fn new(
         scenario: JsValue,
@@ -224,20 +207,17 @@ impl Sim {
         params: JsValue,
         seed: f64,
     ) -> Result<Sim, JsError> {
-        let arg: ScenarioArg = from_js(scenario, "scenario")?;
-        let s = match arg {
-            ScenarioArg::Name(n) => {
-                crate::scenario::by_name(&n, None, seed as u64).map_err(js_err)?
-            }
-            ScenarioArg::Inline(s) => *s,
-        };
-        let p = params_from(params)?;
-        let protocol = Protocol::parse(protocol).map_err(js_err)?;
-        let world = World::new(&s, protocol, &p, seed as u64).map_err(js_err)?;
-        Ok(Sim {
+        let source: ScenarioSource = from_js(scenario, "scenario")?;
+        let params = params_from(params)?;
+        let seed = seed_from(Some(seed))?;
+        let r = resolve_run(&source, protocol, Some(params), seed, None).map_err(js_err)?;
+        let world = World::new(&r.scenario, r.protocol, &r.params, r.seed).map_err(js_err)?;
+        let mut sim = Sim {
             world,
             buf: Vec::new(),
-        })
+        };
+        sim.refresh();
+        Ok(sim)
     }
 
     /// Advances `n` physics steps (0.02 s each by default), stopping at the end of the run.
@@ -250,15 +230,32 @@ impl Sim {
         }
     }
 
-    /// Advances `n` physics steps even past the end (drag after the mission ended).
+    /// Advances `n` physics steps even past the end (a drag after the mission ended).
     #[wasm_bindgen(js_name = stepAlways)]
     pub fn step_always(&mut self, n: u32) {
-        self.world.advance(n as u64);
+        self.world.advance(u64::from(n));
     }
 
-    /// The state of every drone, `stateLayout().stride` numbers each.
-    pub fn state(&mut self) -> Vec<f64> {
+    /// Writes the state of every drone into the buffer at [`Sim::state_ptr`].
+    pub fn refresh(&mut self) {
         self.world.write_state(&mut self.buf);
+    }
+
+    /// Where the state buffer starts in WASM memory (bytes); valid until the next call into the core.
+    #[wasm_bindgen(js_name = statePtr)]
+    pub fn state_ptr(&self) -> *const f64 {
+        self.buf.as_ptr()
+    }
+
+    /// Numbers in the state buffer: `STATE.STRIDE` per drone.
+    #[wasm_bindgen(js_name = stateLen)]
+    pub fn state_len(&self) -> usize {
+        self.buf.len()
+    }
+
+    /// A copy of the state buffer (for tests and the scripting API; the page reads the view).
+    pub fn state(&mut self) -> Vec<f64> {
+        self.refresh();
         self.buf.clone()
     }
 
@@ -287,9 +284,15 @@ impl Sim {
         to_js(self.world.scenario())
     }
 
-    /// Holds drone `i` at (x, y) m, at its altitude (the drag).
+    /// Holds drone `i` at (x, y) m, at its altitude (the drag in the plan view).
     pub fn hold(&mut self, i: u32, x: f64, y: f64) -> Result<(), JsError> {
         self.world.hold(i as usize, x, y).map_err(js_err)
+    }
+
+    /// Holds drone `i` at (x, y, z) m (the drag in the side view sets the altitude too).
+    #[wasm_bindgen(js_name = holdAt)]
+    pub fn hold_at(&mut self, i: u32, x: f64, y: f64, z: f64) -> Result<(), JsError> {
+        self.world.hold_at(i as usize, x, y, z).map_err(js_err)
     }
 
     /// Lets go of drone `i`.

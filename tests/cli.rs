@@ -1,5 +1,12 @@
 //! The command line as a script would use it: JSON out, one-line errors with exit code 2.
 #![cfg(not(target_arch = "wasm32"))]
+// Test code: a panic is how a test fails.
+#![allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::panic,
+    clippy::indexing_slicing
+)]
 
 use std::io::Write;
 use std::process::{Command, Output, Stdio};

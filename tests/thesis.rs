@@ -1,6 +1,14 @@
 //! The thesis's experiments on this model: what must hold, and what is pinned.
 #![cfg(not(target_arch = "wasm32"))]
+// Test code: a panic is how a test fails.
+#![allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::panic,
+    clippy::indexing_slicing
+)]
 
+use dffp::experiments::sweep::{self, SweepGrid};
 use dffp::experiments::{self, THESIS_TABLE_5_1};
 use dffp::scenario::builtin;
 use dffp::sim::{run, RunReport};
@@ -45,7 +53,20 @@ fn every_scenario_completes_and_dffp_halves_ffp_overhead() {
         match r.protocol.as_str() {
             "ffp" => ffp += o / 5.0,
             "dffp" => dffp += o / 5.0,
-            _ => assert_eq!(o, 0.0),
+            _ => {
+                // With no avoidance the two-drone conflicts are real: the tracks meet, so the
+                // drones pass inside the collision distance (TO's second drone stops short).
+                let m = r.min_separation_m.unwrap();
+                if r.scenario == "TO" {
+                    assert!(m > 10.0, "TO none: {m}");
+                } else {
+                    assert!(
+                        m < 10.0 && r.possible_collisions == 1,
+                        "{} none: {m}",
+                        r.scenario
+                    );
+                }
+            }
         }
     }
     assert!(
@@ -81,15 +102,16 @@ fn exact_head_on_without_noise_is_pinned() {
 #[test]
 fn sweep_finds_a_safe_setting() {
     let params = Params::default();
-    let missions = experiments::sweep_missions(&params, SEED).unwrap();
-    let settings = experiments::sweep_settings();
-    assert_eq!(settings.len() * missions.len(), 324);
-    let mut rows: Vec<_> = settings
-        .iter()
-        .map(|&s| experiments::sweep_setting(s, &missions, &params, SEED).unwrap())
-        .collect();
-    experiments::rank(&mut rows);
-    let best = &rows[0];
+    let rows = sweep::sweep(
+        &SweepGrid::default(),
+        &params,
+        SEED,
+        sweep::default_threads(),
+    )
+    .unwrap();
+    let result = sweep::SweepResult::from_rows(rows, 0.0);
+    assert_eq!(result.missions, 324);
+    let best = &result.ranked[0];
     assert!(
         best.safe,
         "no setting keeps all four missions at 10 m or more"
@@ -98,13 +120,56 @@ fn sweep_finds_a_safe_setting() {
         assert!(r.completed && r.min_separation_m.unwrap() >= 10.0);
     }
     // Ranked: safe rows come first, by total overhead.
-    let safe: Vec<f64> = rows
+    let safe: Vec<f64> = result
+        .ranked
         .iter()
         .filter(|r| r.safe)
         .map(|r| r.total_overhead_s.unwrap())
         .collect();
+    assert_eq!(safe.len(), result.safe_settings);
     assert!(safe.windows(2).all(|w| w[0] <= w[1]));
-    assert!(rows.iter().skip(safe.len()).all(|r| !r.safe));
+    assert!(result.ranked.iter().skip(safe.len()).all(|r| !r.safe));
+    // The thesis's own setting is in the grid; with this model it breaks 10 m (HO, CR90).
+    let (rank, own) = result.thesis_rank().unwrap();
+    assert!(!own.safe && rank > result.safe_settings, "rank {rank}");
+    // Each row's figures are the runs' own.
+    let r = &result.ranked[rank - 1];
+    let total: f64 = r.runs.iter().map(|m| m.overhead_s.unwrap()).sum();
+    assert!((total - r.total_overhead_s.unwrap()).abs() < 1e-6);
+}
+
+#[test]
+fn set_params_mid_run_takes_effect_and_keeps_the_clock() {
+    // Halfway through CR90, a stronger omnidirectional floor: the run goes on from the same
+    // state, and its separation differs from the run that kept the thesis's floor.
+    let s = builtin("CR90").unwrap();
+    let params = Params::default();
+    let mut a = dffp::World::new(&s, Protocol::Dffp, &params, SEED).unwrap();
+    a.advance(500);
+    let mut b = a.clone();
+    let mut stronger = params.clone();
+    stronger.dffp.dir_ratio = 0.6;
+    b.set_params(&stronger).unwrap();
+    assert_eq!(b.tick(), 500);
+    assert_eq!(b.params().dffp.dir_ratio, 0.6);
+    a.run_to_end();
+    b.run_to_end();
+    let (ra, rb) = (a.report(None), b.report(None));
+    assert!(
+        rb.min_separation_m.unwrap() > ra.min_separation_m.unwrap() + 5.0,
+        "{ra:?} {rb:?}"
+    );
+    // A bad set is refused and changes nothing.
+    let mut bad = params.clone();
+    bad.drone.physics_dt_s = 0.01;
+    assert_eq!(
+        b.set_params(&bad).unwrap_err().message(),
+        "drone.physics_dt_s: cannot change during a run"
+    );
+    bad = params.clone();
+    bad.dffp.dir_ratio = 2.0;
+    assert!(b.set_params(&bad).is_err());
+    assert_eq!(b.params().dffp.dir_ratio, 0.6);
 }
 
 #[test]

@@ -1,8 +1,16 @@
 //! The binding layer in a real browser (wasm-pack test --headless --chrome): every scenario loads
 //! and steps, state reads back, bad input throws an Error carrying the core's message.
 #![cfg(target_arch = "wasm32")]
+// Test code: a panic is how a test fails.
+#![allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::panic,
+    clippy::indexing_slicing
+)]
 
-use dffp::wasm::{get_scenario, run, state_layout, Sim};
+use dffp::sim::frame::STRIDE;
+use dffp::wasm::{get_scenario, run, scenario_from_placemarks, Sim};
 use wasm_bindgen::JsValue;
 use wasm_bindgen_test::*;
 
@@ -19,7 +27,7 @@ fn get(obj: &JsValue, key: &str) -> JsValue {
 
 #[wasm_bindgen_test]
 fn every_scenario_loads_steps_and_reads_back() {
-    let stride = get(&state_layout(), "stride").as_f64().unwrap() as usize;
+    let stride = STRIDE;
     for name in ["CR90", "SD45", "OD45", "HO", "TO", "3D"] {
         for protocol in ["ffp", "dffp"] {
             let scenario = get_scenario(name, None, None).unwrap();
@@ -89,7 +97,7 @@ fn bad_input_throws_the_core_message() {
     assert!(m.starts_with("params: dffp.alpha: "), "{m}");
     let bad = js_sys::JSON::parse(r#"{"drones": [{"id": "a", "route": [[0, 0, 40]]}]}"#).unwrap();
     let e = Sim::new(bad, "dffp", JsValue::UNDEFINED, 5.0).unwrap_err();
-    assert!(message(e).starts_with("drones[0].route: needs at least 2 points"));
+    assert!(message(e).starts_with("scenario: drones[0].route: needs at least 2 points"));
     match run(js_sys::JSON::parse(r#"{"scenario": "HO", "sneed": 3}"#).unwrap()) {
         Ok(v) => panic!("accepted: {:?}", js_sys::JSON::stringify(&v)),
         Err(e) => {
@@ -99,4 +107,48 @@ fn bad_input_throws_the_core_message() {
     }
     let e = get_scenario("random", Some(0), None).unwrap_err();
     assert!(message(e).contains("at least 1 drone"));
+    // Seeds are checked as the command line checks them, not cast.
+    for bad in [f64::NAN, -1.0, 2.5] {
+        let e = Sim::new(JsValue::from_str("HO"), "dffp", JsValue::UNDEFINED, bad).unwrap_err();
+        assert!(
+            message(e).starts_with("seed: must be a whole number from 0 to 2^53 - 1"),
+            "{bad}"
+        );
+    }
+    let e = get_scenario("HO", Some(3), None).unwrap_err();
+    assert_eq!(
+        message(e),
+        "drones: only applies to the scenario \"random\""
+    );
+}
+
+#[wasm_bindgen_test]
+fn placemarks_import_like_the_command_line() {
+    // What the page's XML reader hands over for ArduSim's headon.kml (its two placemarks, as
+    // text): the core names the file HO and projects it to the very built-in the CLI has.
+    let list = js_sys::JSON::parse(
+        r#"[{"name": "uav1", "coordinates": " -0.3417782030306915,39.48603108074253,0 -0.3417902983910748,39.48242372233139,0 "},
+            {"name": "uav2", "coordinates": "-0.3417902983910748,39.48242372233139,0 -0.3417782030306915,39.48603108074253,0"},
+            {"name": "no line", "coordinates": null}]"#,
+    )
+    .unwrap();
+    let got = scenario_from_placemarks("x/headon.kml", list).unwrap();
+    let want = dffp::scenario::builtin("HO").unwrap();
+    assert_eq!(get(&got, "name").as_string().unwrap(), "HO");
+    let drones = js_sys::Array::from(&get(&got, "drones"));
+    assert_eq!(drones.length(), 2);
+    for (k, d) in want.drones.iter().enumerate() {
+        let route = js_sys::Array::from(&get(&drones.get(k as u32), "route"));
+        for (j, p) in d.route.iter().enumerate() {
+            let q = js_sys::Array::from(&route.get(j as u32));
+            for (c, v) in p.iter().enumerate() {
+                assert_eq!(q.get(c as u32).as_f64().unwrap(), *v, "drone {k} point {j}");
+            }
+        }
+    }
+    let e = scenario_from_placemarks("x/mine.kml", js_sys::JSON::parse("[]").unwrap()).unwrap_err();
+    assert_eq!(
+        message(e),
+        "x/mine.kml: no Placemark with a LineString in the KML"
+    );
 }

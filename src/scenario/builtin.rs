@@ -1,15 +1,19 @@
 //! The built-in scenarios: ArduSim's five canonical conflicts, imported from its own KML files
-//! (kept unchanged beside this file, with their NOTICE), and the thesis's 3-D test.
+//! (kept unchanged beside this file, with their NOTICE; read at compile time by build.rs with the
+//! core's KML reader, projected here by the same `kml::from_placemarks` as any KML file), and the
+//! thesis's 3-D test.
 
 use super::{kml, DroneSpec, Scenario, DEFAULT_TIME_LIMIT_S, SCENARIO_FORMAT};
 
-/// ArduSim's mission files: (name, file, description, KML text).
-pub const ARDUSIM_FILES: [(&str, &str, &str, &str); 5] = [
-    ("CR90", "cross.kml", "Two tracks crossing at about 88 degrees, 200 m from both starts.", include_str!("ardusim/cross.kml")),
-    ("SD45", "angleSameDir.kml", "Crossing at 47 degrees, both flying the same general way.", include_str!("ardusim/angleSameDir.kml")),
-    ("OD45", "angleDifferentDir.kml", "Crossing with headings 133 degrees apart.", include_str!("ardusim/angleDifferentDir.kml")),
-    ("HO", "headon.kml", "Head-on: one track flown both ways, meeting in the middle.", include_str!("ardusim/headon.kml")),
-    ("TO", "takeover.kml", "Takeover: one track, the second drone starts 179 m behind and ends 16 m short of the first.", include_str!("ardusim/takeover.kml")),
+include!(concat!(env!("OUT_DIR"), "/ardusim.rs"));
+
+/// ArduSim's mission files: (name, file in src/scenario/ardusim/, description).
+pub const ARDUSIM_FILES: [(&str, &str, &str); 5] = [
+    ("CR90", "cross.kml", "Two tracks crossing at about 88 degrees, 200 m from both starts."),
+    ("SD45", "angleSameDir.kml", "Crossing at 47 degrees, both flying the same general way."),
+    ("OD45", "angleDifferentDir.kml", "Crossing with headings 133 degrees apart."),
+    ("HO", "headon.kml", "Head-on: one track flown both ways, meeting in the middle."),
+    ("TO", "takeover.kml", "Takeover: one track, the second drone starts 179 m behind and ends 16 m short of the first."),
 ];
 
 /// The built-in names: CR90, SD45, OD45, HO, TO, 3D.
@@ -24,11 +28,11 @@ pub fn builtin(name: &str) -> Option<Scenario> {
     if name.eq_ignore_ascii_case("3D") {
         return Some(three_d());
     }
-    let (n, _, desc, text) = ARDUSIM_FILES
+    let (n, file, desc) = ARDUSIM_FILES
         .iter()
         .find(|f| f.0.eq_ignore_ascii_case(name))?;
-    // The embedded files are the fixtures tested in tests/scenarios.rs: import cannot fail.
-    let mut s = kml::import(text, n).ok()?;
+    // The fixtures are checked by tests/scenarios.rs: the import cannot fail.
+    let mut s = kml::from_placemarks(&ardusim_placemarks(file)?, n).ok()?;
     s.description = desc.to_string();
     Some(s)
 }
@@ -63,4 +67,28 @@ pub fn three_d() -> Scenario {
         drones: vec![main, mover("up1", -200.0, 10.0, 50.0), mover("down2", 0.0, 50.0, 10.0), mover("up3", 200.0, 10.0, 50.0)],
         time_limit_s: DEFAULT_TIME_LIMIT_S,
     }
+}
+
+/// One line of the built-in catalogue, as `dffp scenarios --json` and `dffp.scenarios()` list it.
+#[derive(Debug, Clone, PartialEq, serde::Serialize, ts_rs::TS)]
+pub struct ScenarioInfo {
+    /// The name to load it by.
+    pub name: String,
+    /// One line on what it shows.
+    pub description: String,
+    /// How many drones fly it.
+    pub drones: usize,
+}
+
+/// The built-in scenarios, in menu order.
+pub fn catalog() -> Vec<ScenarioInfo> {
+    builtin_names()
+        .iter()
+        .filter_map(|n| builtin(n))
+        .map(|s| ScenarioInfo {
+            name: s.name,
+            description: s.description,
+            drones: s.drones.len(),
+        })
+        .collect()
 }

@@ -1,6 +1,9 @@
-//! KML import: one drone per Placemark with a LineString (lon,lat[,alt] tuples), projected
+//! KML import: one drone per Placemark with a LineString (`lon,lat[,alt]` tuples), projected
 //! to metres on a local tangent plane at the file's bounding-box centre, as ArduSim reads them.
 
+#[cfg(not(target_arch = "wasm32"))]
+pub use super::kml_reader::read_placemarks;
+pub use super::kml_reader::Placemark;
 use super::{DroneSpec, Scenario, DEFAULT_TIME_LIMIT_S, SCENARIO_FORMAT};
 use crate::error::{Error, Result};
 
@@ -28,11 +31,12 @@ fn parse_coordinates(text: &str, who: &str) -> Result<Vec<(f64, f64)>> {
                 k + 1
             ))
         };
-        if parts.len() < 2 || parts.len() > 3 {
-            return Err(bad());
-        }
-        let lon: f64 = parts[0].trim().parse().map_err(|_| bad())?;
-        let lat: f64 = parts[1].trim().parse().map_err(|_| bad())?;
+        let (lon, lat) = match parts.as_slice() {
+            [lon, lat] | [lon, lat, _] => (lon, lat),
+            _ => return Err(bad()),
+        };
+        let lon: f64 = lon.trim().parse().map_err(|_| bad())?;
+        let lat: f64 = lat.trim().parse().map_err(|_| bad())?;
         if !lon.is_finite()
             || !lat.is_finite()
             || !(-180.0..=180.0).contains(&lon)
@@ -48,29 +52,30 @@ fn parse_coordinates(text: &str, who: &str) -> Result<Vec<(f64, f64)>> {
     Ok(out)
 }
 
-/// Imports KML text as a scenario called `name`. Each Placemark's first coordinate is the start,
-/// the rest are waypoints; every point is flown at [`FLIGHT_ALTITUDE_M`].
+/// Imports KML text as a scenario called `name` ([`read_placemarks`], then [`from_placemarks`]).
+#[cfg(not(target_arch = "wasm32"))]
 pub fn import(text: &str, name: &str) -> Result<Scenario> {
-    let doc =
-        roxmltree::Document::parse(text).map_err(|e| Error::new(format!("not valid KML: {e}")))?;
+    let placemarks = read_placemarks(text).map_err(Error::new)?;
+    from_placemarks(&placemarks, name)
+}
+
+/// The scenario `name` from a KML file's placemarks. Each Placemark with a LineString is a
+/// drone (id from its name, else `uavN`); its first coordinate is the start, the rest are
+/// waypoints; all are projected around the bounding-box centre and flown at [`FLIGHT_ALTITUDE_M`].
+pub fn from_placemarks(placemarks: &[Placemark], name: &str) -> Result<Scenario> {
     let mut lines: Vec<(String, Vec<(f64, f64)>)> = Vec::new();
-    for pm in doc.descendants().filter(|n| n.has_tag_name("Placemark")) {
+    for pm in placemarks {
+        let Some(coords) = &pm.coordinates else {
+            continue;
+        };
         let id = pm
-            .children()
-            .find(|n| n.has_tag_name("name"))
-            .and_then(|n| n.text())
+            .name
+            .as_deref()
             .map(|t| t.trim().to_string())
             .filter(|t| !t.is_empty())
             .unwrap_or_else(|| format!("uav{}", lines.len() + 1));
-        let Some(ls) = pm.descendants().find(|n| n.has_tag_name("LineString")) else {
-            continue;
-        };
-        let coords = ls
-            .descendants()
-            .find(|n| n.has_tag_name("coordinates"))
-            .and_then(|n| n.text())
-            .unwrap_or("");
-        lines.push((id.clone(), parse_coordinates(coords, &id)?));
+        let parsed = parse_coordinates(coords, &id)?;
+        lines.push((id, parsed));
     }
     if lines.is_empty() {
         return Err(Error::new("no Placemark with a LineString in the KML"));
@@ -116,7 +121,7 @@ pub fn import(text: &str, name: &str) -> Result<Scenario> {
     Ok(s)
 }
 
-#[cfg(test)]
+#[cfg(all(test, not(target_arch = "wasm32")))]
 mod tests {
     use super::*;
 

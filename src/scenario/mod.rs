@@ -3,13 +3,19 @@
 
 pub mod builtin;
 pub mod kml;
+pub mod kml_reader;
 pub mod random;
+pub mod source;
 
 use crate::error::{finite, non_negative, parse_json, Error, Result};
 use serde::{Deserialize, Serialize};
 use std::collections::HashSet;
+use ts_rs::TS;
 
 pub use builtin::{builtin, builtin_names};
+#[cfg(not(target_arch = "wasm32"))]
+pub use source::from_file;
+pub use source::{resolve, ScenarioSource};
 
 /// The format tag of a scenario file.
 pub const SCENARIO_FORMAT: &str = "dffp-scenario/1";
@@ -34,7 +40,7 @@ fn yes() -> bool {
 }
 
 /// A scenario: the drones and their routes. Metres, x east, y north, z up.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, TS)]
 #[serde(deny_unknown_fields)]
 pub struct Scenario {
     /// Always `dffp-scenario/1`; optional in files.
@@ -54,17 +60,17 @@ pub struct Scenario {
 }
 
 /// One drone of a scenario.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, TS)]
 #[serde(deny_unknown_fields)]
 pub struct DroneSpec {
     /// Unique name.
     pub id: String,
-    /// route[0] is where it starts, hovering; then the waypoints in order. m.
+    /// `route[0]` is where it starts, hovering; then the waypoints in order. m.
     pub route: Vec<[f64; 3]>,
     /// Whether it runs the protocol; `false` flies its route regardless (an intruder).
     #[serde(default = "yes")]
     pub avoids: bool,
-    /// When it leaves route[0], s after the start; it hovers there until then.
+    /// When it leaves `route[0]`, s after the start; it hovers there until then.
     #[serde(default)]
     pub depart_s: f64,
     /// Whether it lands after its last waypoint; `false` hovers there (and stays an obstacle).
@@ -243,7 +249,7 @@ mod tests {
         for (text, want) in cases {
             let e = Scenario::from_json(text).unwrap_err();
             assert!(
-                e.message().starts_with(want) || e.message().contains(want),
+                e.message().contains(want),
                 "{text}\n  gave: {e}\n  want: {want}"
             );
         }

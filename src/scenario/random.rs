@@ -78,8 +78,11 @@ pub fn generate(n: usize, seed: u64) -> Result<Scenario> {
             let close = |p: &(f64, f64)| {
                 ((p.0 - x).powi(2) + (p.1 - y).powi(2)).sqrt() < MIN_START_SPACING_M
             };
-            if near.iter().any(|&k| close(&starts[k as usize]))
-                || starts[indexed..].iter().any(close)
+            if near
+                .iter()
+                .filter_map(|&k| starts.get(k as usize))
+                .any(close)
+                || starts.iter().skip(indexed).any(close)
             {
                 continue;
             }

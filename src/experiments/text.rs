@@ -1,0 +1,230 @@
+//! The experiments as the command line prints them: plain-text tables beside the thesis's
+//! figures. Here rather than in the CLI so that tests (and any other front end) can use them.
+
+use super::sweep::{SweepResult, SWEEP_MISSIONS};
+use super::thesis::{thesis_overhead_cut_pct, ThesisRow, THESIS_TABLE_5_1, THESIS_TABLE_5_2};
+use super::{mean_min_separation, CANONICAL};
+use crate::sim::RunReport;
+
+/// `v` right-aligned in `width` with `prec` decimals, or `-` when absent.
+pub fn opt(v: Option<f64>, width: usize, prec: usize) -> String {
+    match v {
+        Some(x) => format!("{x:>width$.prec$}"),
+        None => format!("{:>width$}", "-"),
+    }
+}
+
+/// One run, readably (`dffp run` without `--json`).
+pub fn run_summary(r: &RunReport) -> String {
+    let mut s = format!(
+        "{} under {} (seed {}): {}\n  mission time {} s, baseline {} s, overhead {} s\n  minimum separation {} m, possible collisions {}\n",
+        r.scenario,
+        r.protocol,
+        r.seed,
+        if r.completed { "completed" } else { "NOT completed within the time limit" },
+        opt(r.mission_time_s, 0, 2),
+        opt(r.baseline_time_s, 0, 2),
+        opt(r.overhead_s, 0, 2),
+        opt(r.min_separation_m, 0, 2),
+        r.possible_collisions
+    );
+    if r.drones.len() <= 20 {
+        s.push_str("  drone       time s   path m   min sep m\n");
+        for d in &r.drones {
+            s.push_str(&format!(
+                "  {:<10} {} {:>8.1} {}\n",
+                d.id,
+                opt(d.time_s, 8, 2),
+                d.path_length_m,
+                opt(d.min_separation_m, 11, 2)
+            ));
+        }
+    }
+    s.trim_end().to_string()
+}
+
+fn cell(r: &RunReport) -> String {
+    if r.completed {
+        format!(
+            "{} {}",
+            opt(r.overhead_s, 7, 2),
+            opt(r.min_separation_m, 7, 2)
+        )
+    } else {
+        format!("{:>7} {}", "DNF", opt(r.min_separation_m, 7, 2))
+    }
+}
+
+/// The means of table 5.1 on this model: (baseline, FFP overhead, FFP min, D-FFP overhead,
+/// D-FFP min), or `None` when some run did not complete.
+pub fn table_means(runs: &[RunReport]) -> Option<[f64; 5]> {
+    let mut sums = [0.0f64; 5];
+    let rows: Vec<&[RunReport]> = runs.chunks(3).collect();
+    if rows.is_empty() {
+        return None;
+    }
+    for row in &rows {
+        let [none, ffp, dffp] = row else { return None };
+        let values = [
+            none.mission_time_s?,
+            ffp.overhead_s?,
+            ffp.min_separation_m?,
+            dffp.overhead_s?,
+            dffp.min_separation_m?,
+        ];
+        for (s, v) in sums.iter_mut().zip(values) {
+            *s += v / rows.len() as f64;
+        }
+    }
+    Some(sums)
+}
+
+/// D-FFP's cut of the mean time overhead against FFP on this model, %: the thesis's headline.
+pub fn overhead_cut_pct(runs: &[RunReport]) -> Option<f64> {
+    let m = table_means(runs)?;
+    (m[1] > 0.0).then(|| 100.0 * (1.0 - m[3] / m[1]))
+}
+
+/// Table 5.1 (`dffp table`): `runs` as [`super::table`] returns them, none/FFP/D-FFP per scenario.
+pub fn table_5_1(runs: &[RunReport], seed: u64, collision_distance_m: f64) -> String {
+    let mut lines = vec![
+        format!("Table 5.1 on this model (seed {seed}) | the thesis (ArduSim)"),
+        "          this model                                 | thesis".to_string(),
+        "scenario  base s |  FFP ST   min d | D-FFP ST  min d | base s |  FFP ST   min d | D-FFP ST  min d".to_string(),
+    ];
+    for (row, runs) in THESIS_TABLE_5_1.iter().zip(runs.chunks(3)) {
+        let [none, ffp, dffp] = runs else { continue };
+        lines.push(format!(
+            "{:<8} {} | {} | {} | {:>6.2} | {:>7.2} {:>7.2} | {:>7.2} {:>7.2}",
+            row.scenario,
+            opt(none.mission_time_s, 7, 2),
+            cell(ffp),
+            cell(dffp),
+            row.min_time_s,
+            row.ffp_overhead_s,
+            row.ffp_min_m,
+            row.dffp_overhead_s,
+            row.dffp_min_m
+        ));
+    }
+    let t = |f: fn(&ThesisRow) -> f64| {
+        THESIS_TABLE_5_1.iter().map(f).sum::<f64>() / CANONICAL.len() as f64
+    };
+    match table_means(runs) {
+        Some(m) => {
+            lines.push(format!(
+                "{:<8} {:>7.2} | {:>7.2} {:>7.2} | {:>7.2} {:>7.2} | {:>6.2} | {:>7.2} {:>7.2} | {:>7.2} {:>7.2}",
+                "mean",
+                m[0],
+                m[1],
+                m[2],
+                m[3],
+                m[4],
+                t(|r| r.min_time_s),
+                t(|r| r.ffp_overhead_s),
+                t(|r| r.ffp_min_m),
+                t(|r| r.dffp_overhead_s),
+                t(|r| r.dffp_min_m)
+            ));
+            lines.push(format!(
+                "D-FFP cuts the mean overhead by {} % here ({:.1} % in the thesis).",
+                opt(overhead_cut_pct(runs), 0, 1),
+                thesis_overhead_cut_pct()
+            ));
+        }
+        None => lines.push("mean: not every run completed (DNF), so no mean row.".to_string()),
+    }
+    let below: Vec<String> = runs
+        .iter()
+        .filter(|r| {
+            r.protocol != "none" && r.min_separation_m.is_some_and(|m| m < collision_distance_m)
+        })
+        .map(|r| format!("{} {}", r.scenario, r.protocol))
+        .collect();
+    if !below.is_empty() {
+        lines.push(format!(
+            "Below the {collision_distance_m} m collision distance: {} (see `dffp sweep` for settings that are not).",
+            below.join(", ")
+        ));
+    }
+    lines.join("\n")
+}
+
+/// Table 5.2 (`dffp random`): one D-FFP run per size.
+pub fn table_5_2(runs: &[RunReport], seed: u64) -> String {
+    let mut lines = vec![
+        format!("Table 5.2 on this model (D-FFP, seed {seed}) | the thesis (ArduSim)"),
+        "drones  total s  overhead s  mean min d  collisions | total s  mean min d  collisions"
+            .to_string(),
+    ];
+    for (r, (n, tt, tm, tc)) in runs.iter().zip(THESIS_TABLE_5_2) {
+        lines.push(format!(
+            "{:>6} {} {} {} {:>11} | {:>7.2} {:>11.2} {:>11}{}",
+            n,
+            opt(r.mission_time_s, 8, 2),
+            opt(r.overhead_s, 11, 2),
+            opt(mean_min_separation(r), 11, 2),
+            r.possible_collisions,
+            tt,
+            tm,
+            tc,
+            if r.completed {
+                ""
+            } else {
+                "   (did not complete)"
+            }
+        ));
+    }
+    lines.join("\n")
+}
+
+/// The sweep, ranked (`dffp sweep`), its first `top` rows.
+pub fn sweep(result: &SweepResult, top: usize, collision_distance_m: f64) -> String {
+    let settings = result.ranked.len();
+    let mut lines = vec![
+        format!(
+            "Sweep of table 4.1: {settings} settings x {} missions = {} missions in {:.2} s wall time (ArduSim: 12.3 h).",
+            SWEEP_MISSIONS.len(),
+            result.missions,
+            result.wall_time_s
+        ),
+        format!(
+            "{} settings keep all four missions at or above {collision_distance_m} m. Ranked by total overhead:",
+            result.safe_settings
+        ),
+        "rank  fr_dist  alpha  dir_factor  dir_ratio  total ST s  min sep m  safe   CR90 / SD45 / OD45 / HO ST s".to_string(),
+    ];
+    for (k, r) in result.ranked.iter().take(top).enumerate() {
+        let per: Vec<String> = r.runs.iter().map(|m| opt(m.overhead_s, 0, 2)).collect();
+        lines.push(format!(
+            "{:>4} {:>8} {:>6} {:>11} {:>10} {} {} {:>5}   {}",
+            k + 1,
+            r.setting.fr_dist,
+            r.setting.alpha,
+            r.setting.dir_factor,
+            r.setting.dir_ratio,
+            opt(r.total_overhead_s, 11, 2),
+            opt(r.min_separation_m, 10, 2),
+            if r.safe { "yes" } else { "no" },
+            per.join(" / ")
+        ));
+    }
+    if let Some((k, r)) = result.thesis_rank() {
+        let s = r.setting;
+        lines.push(format!(
+            "The thesis's choice ({}, {}, {}, {}) ranks {k} of {settings}: total ST {} s, min sep {} m, {}.",
+            s.fr_dist,
+            s.alpha,
+            s.dir_factor,
+            s.dir_ratio,
+            opt(r.total_overhead_s, 0, 2),
+            opt(r.min_separation_m, 0, 2),
+            if r.safe {
+                "safe"
+            } else {
+                "below 10 m or incomplete here"
+            }
+        ));
+    }
+    lines.join("\n")
+}

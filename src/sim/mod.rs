@@ -1,0 +1,263 @@
+//! The world: drones, beacons and the clock, advanced one physics step at a time.
+//!
+//! Each physics step (0.02 s): drones whose beacon phase is due broadcast; drones whose control
+//! phase is due check their mission and compute a command from what they have heard; every
+//! airframe integrates one step; the separation metrics look at the true positions.
+//! Beacon and control phases are staggered by drone order so that drones do not all act at once.
+//!
+//! One home per job: [`mission`] (the per-drone state machine), `neighbours` (which beacons a
+//! drone looks at), [`drag`] (the lab's hold and release), [`frame`] (the flat per-frame state
+//! the browser reads), [`report`] (the figures of a run).
+
+pub mod drag;
+pub mod frame;
+pub mod mission;
+pub(crate) mod neighbours;
+pub mod report;
+
+use crate::comms::Channel;
+use crate::error::{Error, Result};
+use crate::metrics::Separation;
+use crate::params::Params;
+use crate::protocol::{control_step, Obstacle, Ownship, Protocol};
+use crate::scenario::Scenario;
+use mission::phase;
+use neighbours::BeaconIndex;
+
+pub use mission::{Drone, Status};
+pub use report::{baseline_time, round6, run, run_with_baseline, DroneReport, RunReport};
+
+/// A running simulation.
+#[derive(Debug, Clone)]
+pub struct World {
+    scenario: Scenario,
+    protocol: Protocol,
+    params: Params,
+    seed: u64,
+    tick: u64,
+    drones: Vec<Drone>,
+    channel: Channel,
+    separation: Separation,
+    beacons: BeaconIndex,
+    /// Reused by every control step, so that stepping allocates nothing.
+    obstacles: Vec<Obstacle>,
+    deciding: Vec<usize>,
+}
+
+impl World {
+    /// A world at t = 0: every drone hovering at its start, facing its first leg.
+    pub fn new(
+        scenario: &Scenario,
+        protocol: Protocol,
+        params: &Params,
+        seed: u64,
+    ) -> Result<World> {
+        scenario.validate()?;
+        params.validate()?;
+        let n = scenario.drones.len();
+        let drones = scenario
+            .drones
+            .iter()
+            .enumerate()
+            .map(|(i, d)| Drone::at_start(d, i, n, params))
+            .collect();
+        let mut w = World {
+            scenario: scenario.clone(),
+            protocol,
+            params: params.clone(),
+            seed,
+            tick: 0,
+            drones,
+            channel: Channel::new(n, params, seed),
+            separation: Separation::new(n, params.metrics.collision_distance_m),
+            beacons: BeaconIndex::default(),
+            obstacles: Vec::new(),
+            deciding: Vec::new(),
+        };
+        w.observe();
+        Ok(w)
+    }
+
+    /// The scenario being flown.
+    pub fn scenario(&self) -> &Scenario {
+        &self.scenario
+    }
+
+    /// The protocol the cooperating drones run.
+    pub fn protocol(&self) -> Protocol {
+        self.protocol
+    }
+
+    /// The parameters in force.
+    pub fn params(&self) -> &Params {
+        &self.params
+    }
+
+    /// The seed of the noise and loss draws.
+    pub fn seed(&self) -> u64 {
+        self.seed
+    }
+
+    /// The drones' states, in scenario order.
+    pub fn drones(&self) -> &[Drone] {
+        &self.drones
+    }
+
+    /// Physics steps taken.
+    pub fn tick(&self) -> u64 {
+        self.tick
+    }
+
+    /// Simulated time, s.
+    pub fn time_s(&self) -> f64 {
+        self.tick as f64 * self.params.drone.physics_dt_s
+    }
+
+    /// The separation metrics so far.
+    pub fn separation(&self) -> &Separation {
+        &self.separation
+    }
+
+    /// The radio channel (what each drone has heard).
+    pub fn channel(&self) -> &Channel {
+        &self.channel
+    }
+
+    /// Replaces the parameters mid-run (the lab's sliders). The physics step and the periods keep
+    /// their phase; the virtual limits and beacons already sent are kept.
+    pub fn set_params(&mut self, params: &Params) -> Result<()> {
+        params.validate()?;
+        if params.drone.physics_dt_s != self.params.drone.physics_dt_s {
+            return Err(Error::field(
+                "drone.physics_dt_s",
+                "cannot change during a run",
+            ));
+        }
+        let n = self.drones.len();
+        let (ct, bt) = (params.control_ticks(), params.beacon_ticks());
+        for (i, d) in self.drones.iter_mut().enumerate() {
+            d.control_phase = phase(i, n, ct);
+            d.beacon_phase = phase(i, n, bt);
+        }
+        self.channel.set_params(params);
+        self.params = params.clone();
+        Ok(())
+    }
+
+    /// Every drone is on the ground or hovering at its end (or the time limit has passed).
+    pub fn done(&self) -> bool {
+        self.time_s() >= self.scenario.time_limit_s
+            || self
+                .drones
+                .iter()
+                .all(|d| matches!(d.status, Status::Landed | Status::Hovering))
+    }
+
+    /// Advances until [`World::done`].
+    pub fn run_to_end(&mut self) {
+        while !self.done() {
+            self.step();
+        }
+    }
+
+    /// Advances `n` physics steps.
+    pub fn advance(&mut self, n: u64) {
+        for _ in 0..n {
+            self.step();
+        }
+    }
+
+    /// One physics step.
+    pub fn step(&mut self) {
+        let t = self.tick;
+        let (ct, bt) = (self.params.control_ticks(), self.params.beacon_ticks());
+        for (i, d) in self.drones.iter().enumerate() {
+            if Drone::due(d.beacon_phase, t, bt) {
+                let landed = d.status == Status::Landed;
+                self.channel
+                    .send(i, t, d.craft.pos, d.craft.heading, landed);
+            }
+        }
+        self.deciding.clear();
+        self.deciding.extend(
+            self.drones
+                .iter()
+                .enumerate()
+                .filter(|(_, d)| Drone::due(d.control_phase, t, ct) && d.held.is_none())
+                .map(|(i, _)| i),
+        );
+        if !self.deciding.is_empty() && self.protocol != Protocol::None {
+            let cell = self.protocol.cutoff(&self.params).max(10.0);
+            self.beacons
+                .rebuild(&self.channel, self.drones.len(), t, cell);
+        }
+        for k in 0..self.deciding.len() {
+            if let Some(&i) = self.deciding.get(k) {
+                self.control(i);
+            }
+        }
+        for d in &mut self.drones {
+            d.fly(&self.params.drone);
+        }
+        self.tick += 1;
+        self.observe();
+    }
+
+    /// One control step of drone `i`: its mission, then the protocol's command from what it has
+    /// heard.
+    fn control(&mut self, i: usize) {
+        let (Some(spec), Some(d)) = (self.scenario.drones.get(i), self.drones.get_mut(i)) else {
+            return;
+        };
+        let Some(target) = d.advance_mission(spec, self.tick, &self.params) else {
+            return;
+        };
+        let own = Ownship {
+            pos: d.craft.pos,
+            heading: d.craft.heading,
+            index: i,
+            limits: d.limits,
+        };
+        let protocol = if spec.avoids {
+            self.protocol
+        } else {
+            Protocol::None
+        };
+        if protocol == Protocol::None {
+            self.obstacles.clear();
+        } else {
+            let reach = protocol.cutoff(&self.params);
+            self.beacons.gather(
+                i,
+                own.pos,
+                reach,
+                &mut self.channel,
+                self.tick,
+                &mut self.obstacles,
+            );
+        }
+        let c = control_step(protocol, &own, target, &self.obstacles, &self.params);
+        if let Some(d) = self.drones.get_mut(i) {
+            d.limits = c.limits;
+            d.control = c;
+        }
+    }
+
+    /// Measures the true positions of this step.
+    fn observe(&mut self) {
+        let snap = self
+            .drones
+            .iter()
+            .map(|d| (d.craft.pos, d.status.airborne()));
+        self.separation.observe(snap);
+    }
+
+    /// Re-indexes the positions for the frame without measuring (after a drag).
+    fn reindex(&mut self) {
+        let snap = self
+            .drones
+            .iter()
+            .map(|d| (d.craft.pos, d.status.airborne()));
+        self.separation.reindex(snap);
+    }
+}
