@@ -1,7 +1,7 @@
 // The page's speed in headless Chromium: time to the first drawn frame, and frames per second
 // with 50 drones playing at 1x, measured in the page over 10 s. Needs `npm run build` first.
 // node scripts/bench-web.mjs
-import { serveDist, launch } from './serve-dist.mjs';
+import { serveDist, launch } from './chromium.mjs';
 
 const { url, close } = await serveDist();
 const browser = await launch();

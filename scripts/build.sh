@@ -1,10 +1,9 @@
 #!/usr/bin/env bash
 # The static site (www/dist/, relative paths) and the single self-contained file
-# (www/dist/dffp-lab.html, WASM inlined, works from file://).
+# (www/dist/dffp-lab.html: the WASM inlined gzipped, works from file://).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-export PATH="$HOME/.cargo/bin:$PATH"
-bash scripts/setup.sh
+bash scripts/setup.sh start
 bash scripts/wasm.sh
 npx vite build --config www/vite.config.ts --logLevel warn
 npx vite build --config www/vite.config.ts --mode single --logLevel warn

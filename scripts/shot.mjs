@@ -1,7 +1,7 @@
 // Screenshots of the built page, one per scenario: node scripts/shot.mjs [outdir]
 // (serves www/dist itself on a free loopback port).
 import { mkdir } from 'node:fs/promises';
-import { serveDist, launch } from './serve-dist.mjs';
+import { serveDist, launch } from './chromium.mjs';
 
 const out = process.argv[2] ?? 'www/screenshots';
 const { url, close } = await serveDist();

@@ -1,18 +1,20 @@
 #!/usr/bin/env bash
-# Every check, in the order CI runs them: set-up, fmt, clippy (native and wasm32), cargo test,
-# wasm-pack test in headless Chromium, tsc, the build, and the Playwright end-to-end tests.
+# Every check, fast ones first, in the order CI runs them: set-up, fmt, the TypeScript checks
+# (tsc, the linter), clippy (native and wasm32), the docs, cargo test (the generated types'
+# staleness check among them), wasm-pack test in headless Chromium, the build, Playwright.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-export PATH="$HOME/.cargo/bin:$PATH"
-bash scripts/setup.sh
+export PATH="${CARGO_HOME:-$HOME/.cargo}/bin:$PATH"
+bash scripts/setup.sh test
 step() { printf '\n== %s\n' "$*"; }
 step "cargo fmt --check"; cargo fmt --all -- --check
+step "tsc --noEmit"; npx tsc --noEmit -p www
+step "biome lint (recommended rules)"; npx biome lint www
 step "cargo clippy (native)"; cargo clippy --all-targets -- -D warnings
-step "cargo clippy (wasm32)"; cargo clippy --target wasm32-unknown-unknown --lib -- -D warnings
+step "cargo clippy (wasm32)"; cargo clippy --target wasm32-unknown-unknown --all-targets -- -D warnings
+step "cargo doc"; RUSTDOCFLAGS="-D warnings" cargo doc --no-deps --quiet
 step "cargo test"; cargo test
-if [ -d www ]; then
-  step "wasm-pack test --headless --chrome"; wasm-pack test --headless --chrome --chromedriver "$(command -v chromedriver)"
-  step "build"; bash scripts/build.sh
-  step "tsc --noEmit"; npx tsc --noEmit -p www
-  step "playwright"; npx playwright test --config www/playwright.config.ts
-fi
+step "cargo build --release (the CLI the browser tests compare with)"; cargo build --release --quiet
+step "wasm-pack test --headless --chrome"; wasm-pack test --headless --chrome --chromedriver "$(command -v chromedriver)"
+step "build"; bash scripts/build.sh
+step "playwright"; npx playwright test --config www/playwright.config.ts

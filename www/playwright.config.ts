@@ -1,16 +1,12 @@
+import { readFileSync } from 'node:fs';
 import { defineConfig } from '@playwright/test';
 
-// Debian's Chromium (no browser download is possible here), headless, as root.
-export const chromiumArgs = [
-  '--no-sandbox',
-  '--headless=new',
-  '--disable-gpu',
-  '--disable-dev-shm-usage',
-  '--disable-background-networking',
-  '--disable-component-update',
-  '--disable-sync',
-  '--no-first-run',
-];
+// Debian's Chromium (no browser download is possible here), headless, as root, with the flags
+// kept in one place: webdriver.json, which wasm-pack test reads too.
+const chrome = JSON.parse(readFileSync(new URL('../webdriver.json', import.meta.url), 'utf8'))['goog:chromeOptions'] as {
+  binary: string;
+  args: string[];
+};
 
 export default defineConfig({
   testDir: './e2e',
@@ -23,7 +19,7 @@ export default defineConfig({
     baseURL: 'http://127.0.0.1:4173/',
     browserName: 'chromium',
     viewport: { width: 1400, height: 1000 },
-    launchOptions: { executablePath: process.env.CHROMIUM_PATH ?? '/usr/bin/chromium', args: chromiumArgs },
+    launchOptions: { executablePath: process.env.CHROMIUM_PATH ?? chrome.binary, args: chrome.args },
   },
   webServer: {
     command: 'npx vite preview --config www/vite.config.ts --host 127.0.0.1 --port 4173 --strictPort',

@@ -13,6 +13,16 @@ pub struct Placemark {
     pub coordinates: Option<String>,
 }
 
+/// The Placemark being read: where it opened, what it has so far, and where its first
+/// LineString opened while the reader is inside it.
+#[cfg(not(target_arch = "wasm32"))]
+struct Open {
+    depth: usize,
+    pm: Placemark,
+    line: Option<usize>,
+    coordinates_taken: bool,
+}
+
 /// What the reader is collecting the text of.
 #[cfg(not(target_arch = "wasm32"))]
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -34,7 +44,7 @@ pub fn read_placemarks(text: &str) -> Result<Vec<Placemark>, String> {
     let mut reader = quick_xml::Reader::from_str(text);
     let mut stack: Vec<String> = Vec::new();
     let mut out = Vec::new();
-    let mut current: Option<(usize, Placemark, Option<usize>)> = None;
+    let mut current: Option<Open> = None;
     let mut capture = (Capture::Nothing, 0usize, String::new());
     let mut seen_root = false;
     loop {
@@ -46,24 +56,31 @@ pub fn read_placemarks(text: &str) -> Result<Vec<Placemark>, String> {
                 let empty = matches!(event, Event::Empty(_));
                 let depth = stack.len() + 1;
                 match (&mut current, tag.as_str()) {
-                    (None, "Placemark") if !empty => {
-                        current = Some((depth, Placemark::default(), None))
-                    }
-                    (Some((pd, pm, _)), "name") if depth == *pd + 1 && pm.name.is_none() => {
-                        pm.name = Some(String::new());
-                        capture = (Capture::Name, depth, String::new());
-                    }
-                    (Some((_, pm, line)), "LineString")
-                        if line.is_none() && pm.coordinates.is_none() =>
-                    {
+                    (None, "Placemark") => {
                         if empty {
-                            pm.coordinates = Some(String::new());
+                            out.push(Placemark::default());
                         } else {
-                            *line = Some(depth);
+                            current = Some(Open {
+                                depth,
+                                pm: Placemark::default(),
+                                line: None,
+                                coordinates_taken: false,
+                            });
                         }
                     }
-                    (Some((_, pm, Some(_))), "coordinates") if pm.coordinates.is_none() => {
-                        pm.coordinates = Some(String::new());
+                    (Some(o), "name") if depth == o.depth + 1 && o.pm.name.is_none() => {
+                        o.pm.name = Some(String::new());
+                        capture = (Capture::Name, depth, String::new());
+                    }
+                    // Only the first LineString counts, with or without coordinates.
+                    (Some(o), "LineString") if o.pm.coordinates.is_none() => {
+                        o.pm.coordinates = Some(String::new());
+                        if !empty {
+                            o.line = Some(depth);
+                        }
+                    }
+                    (Some(o), "coordinates") if o.line.is_some() && !o.coordinates_taken => {
+                        o.coordinates_taken = true;
                         capture = (Capture::Coordinates, depth, String::new());
                     }
                     _ => {}
@@ -108,22 +125,22 @@ pub fn read_placemarks(text: &str) -> Result<Vec<Placemark>, String> {
                 stack.pop();
                 if capture.0 != Capture::Nothing && capture.1 == depth {
                     let text = std::mem::take(&mut capture.2);
-                    if let Some((_, pm, _)) = &mut current {
+                    if let Some(o) = &mut current {
                         match capture.0 {
-                            Capture::Name => pm.name = Some(text),
-                            Capture::Coordinates => pm.coordinates = Some(text),
+                            Capture::Name => o.pm.name = Some(text),
+                            Capture::Coordinates => o.pm.coordinates = Some(text),
                             Capture::Nothing => {}
                         }
                     }
                     capture.0 = Capture::Nothing;
                 }
-                if let Some((pd, _, line)) = &mut current {
-                    if *line == Some(depth) {
-                        *line = None;
+                if let Some(o) = &mut current {
+                    if o.line == Some(depth) {
+                        o.line = None;
                     }
-                    if *pd == depth {
-                        if let Some((_, pm, _)) = current.take() {
-                            out.push(pm);
+                    if o.depth == depth {
+                        if let Some(o) = current.take() {
+                            out.push(o.pm);
                         }
                     }
                 }

@@ -1,12 +1,8 @@
-// The controls: scenario buttons, the clock, the live parameter sliders.
+// The controls: scenario buttons, the live parameter sliders.
 
-import type { Params, ScenarioInfo, SliderInfo } from './types';
-
-export function byId<T extends HTMLElement>(id: string): T {
-  const el = document.getElementById(id);
-  if (!el) throw new Error(`page is missing #${id}`);
-  return el as T;
-}
+import { byId } from './dom';
+import { getParam } from './params';
+import type { ParamInfo, Params, ScenarioInfo } from './types';
 
 export function scenarioButtons(list: ScenarioInfo[], onPick: (name: string) => void): Map<string, HTMLButtonElement> {
   const nav = byId('scenarios');
@@ -17,6 +13,7 @@ export function scenarioButtons(list: ScenarioInfo[], onPick: (name: string) => 
     b.textContent = s.name;
     b.title = s.description;
     b.dataset.scenario = s.name;
+    b.setAttribute('aria-pressed', 'false');
     b.addEventListener('click', () => onPick(s.name));
     nav.appendChild(b);
     buttons.set(s.name, b);
@@ -24,30 +21,16 @@ export function scenarioButtons(list: ScenarioInfo[], onPick: (name: string) => 
   return buttons;
 }
 
-export function getPath(p: Params, path: string): number {
-  const [a, b] = path.split('.') as [string, string];
-  const s = p[a];
-  return typeof s === 'object' && s ? (s[b] ?? NaN) : NaN;
-}
-
-export function withPath(p: Params, path: string, v: number): Params {
-  const [a, b] = path.split('.') as [string, string];
-  const copy = structuredClone(p);
-  const s = copy[a];
-  if (typeof s === 'object' && s) s[b] = v;
-  return copy;
-}
-
 function decimals(step: number): number {
   const s = String(step);
   return s.includes('.') ? s.split('.')[1]!.length : 0;
 }
 
-/** Builds one slider per parameter, each with its numeric read-out; calls `onChange` live. */
+/** One slider per parameter, each with its numeric read-out; calls `onChange` live. */
 export class Sliders {
-  private inputs = new Map<string, { input: HTMLInputElement; out: HTMLOutputElement; info: SliderInfo }>();
+  private inputs = new Map<string, { input: HTMLInputElement; out: HTMLOutputElement; info: ParamInfo }>();
 
-  constructor(list: SliderInfo[], onChange: (path: string, value: number) => void) {
+  constructor(list: ParamInfo[], onChange: (path: string, value: number) => void) {
     const box = byId('sliders');
     for (const info of list) {
       const id = `p-${info.path.replace('.', '-')}`;
@@ -64,8 +47,9 @@ export class Sliders {
       const out = document.createElement('output');
       out.htmlFor = id;
       input.addEventListener('input', () => {
-        out.textContent = Number(input.value).toFixed(decimals(info.step));
-        onChange(info.path, Number(input.value));
+        const v = Number(input.value);
+        out.textContent = v.toFixed(decimals(info.step));
+        onChange(info.path, v);
       });
       box.append(label, input, out);
       this.inputs.set(info.path, { input, out, info });
@@ -74,7 +58,7 @@ export class Sliders {
 
   show(p: Params): void {
     for (const [path, { input, out, info }] of this.inputs) {
-      const v = getPath(p, path);
+      const v = getParam(p, path);
       input.value = String(v);
       out.textContent = v.toFixed(decimals(info.step));
     }

@@ -2,42 +2,14 @@
 // vector and iso-line comes from the core.
 
 import type { Pane } from './sim';
-import { layout } from './sim';
-import type { Params, Scenario } from './types';
+import { STATE, STATUS, type Params, type Scenario } from './types';
+import type { View } from './view';
 
 export const COLOURS = ['#1f77b4', '#d62728', '#2ca02c', '#9467bd', '#ff7f0e', '#17becf', '#e377c2', '#8c564b', '#bcbd22', '#7f7f7f'];
 
 export const VECTOR_M_PER_MPS = 3; // a 10 m/s vector is drawn 30 m long
-
-/** World (m, y north) to canvas CSS pixels (y down). */
-export class View {
-  cx = 0;
-  cy = 0;
-  scale = 1; // px per metre
-  width = 1;
-  height = 1;
-
-  fit(scenario: Scenario, width: number, height: number, margin: number): void {
-    let x0 = Infinity, y0 = Infinity, x1 = -Infinity, y1 = -Infinity;
-    for (const d of scenario.drones) {
-      for (const p of d.route) {
-        x0 = Math.min(x0, p[0]); x1 = Math.max(x1, p[0]);
-        y0 = Math.min(y0, p[1]); y1 = Math.max(y1, p[1]);
-      }
-    }
-    x0 -= margin; x1 += margin; y0 -= margin; y1 += margin;
-    this.width = width;
-    this.height = height;
-    this.cx = (x0 + x1) / 2;
-    this.cy = (y0 + y1) / 2;
-    this.scale = Math.max(1e-3, Math.min(width / (x1 - x0), height / (y1 - y0)));
-  }
-
-  sx(x: number): number { return this.width / 2 + (x - this.cx) * this.scale; }
-  sy(y: number): number { return this.height / 2 - (y - this.cy) * this.scale; }
-  wx(px: number): number { return this.cx + (px - this.width / 2) / this.scale; }
-  wy(py: number): number { return this.cy - (py - this.height / 2) / this.scale; }
-}
+/** The background grid never has more lines than this per axis, whatever the zoom. */
+const MAX_GRID_LINES = 200;
 
 export interface DrawOptions {
   vectors: boolean;
@@ -57,11 +29,6 @@ export const ISO_LEVELS = [0.9, 0.6, 0.3, 0.1];
 /** The lobe is filled down to this level, the level the pixel test looks for. */
 export const LOBE_FILL_LEVEL = 0.3;
 export const LOBE_FILL = 'rgba(255, 140, 0, 0.28)';
-
-function num(p: Params, section: string, key: string): number {
-  const s = p[section];
-  return typeof s === 'object' && s ? (s[key] ?? 0) : 0;
-}
 
 function nice(m: number): number {
   const steps = [1, 2, 5];
@@ -114,7 +81,6 @@ export function drawPane(
   opt: DrawOptions,
   title: string,
 ): void {
-  const L = layout();
   const st = pane.state;
   const n = scenario.drones.length;
   const W = view.width, H = view.height;
@@ -126,23 +92,27 @@ export function drawPane(
   ctx.strokeStyle = '#ecece6';
   ctx.lineWidth = 1;
   ctx.beginPath();
-  for (let x = Math.floor(view.wx(0) / g) * g; x < view.wx(W); x += g) { ctx.moveTo(view.sx(x), 0); ctx.lineTo(view.sx(x), H); }
-  for (let y = Math.floor(view.wy(H) / g) * g; y < view.wy(0); y += g) { ctx.moveTo(0, view.sy(y)); ctx.lineTo(W, view.sy(y)); }
+  // Counted, not stepped by adding g: x += g stops moving once x is large against g.
+  const gx0 = Math.floor(view.wx(0) / g), gy0 = Math.floor(view.wy(H) / g);
+  const nx = Math.min(MAX_GRID_LINES, Math.ceil((view.wx(W) - gx0 * g) / g));
+  const ny = Math.min(MAX_GRID_LINES, Math.ceil((view.wy(0) - gy0 * g) / g));
+  for (let k = 0; k <= nx; k++) { const x = view.sx((gx0 + k) * g); ctx.moveTo(x, 0); ctx.lineTo(x, H); }
+  for (let k = 0; k <= ny; k++) { const y = view.sy((gy0 + k) * g); ctx.moveTo(0, y); ctx.lineTo(W, y); }
   ctx.stroke();
 
   const section = pane.protocol === 'ffp' ? 'ffp' : 'dffp';
-  const fr = num(params, section, 'fr_dist'), alpha = num(params, section, 'alpha');
-  const safety = num(params, 'metrics', 'collision_distance_m');
+  const fr = params[section].fr_dist, alpha = params[section].alpha;
+  const safety = params.metrics.collision_distance_m;
 
-  const live = (i: number) => st[i * L.stride + L.status] !== 3;
-  const avoids = (i: number) => st[i * L.stride + L.avoids] === 1;
+  const live = (i: number) => st[i * STATE.STRIDE + STATE.STATUS] !== STATUS.Landed;
+  const avoids = (i: number) => st[i * STATE.STRIDE + STATE.AVOIDS] === 1;
 
   // Fields first, under everything else.
   if (opt.fields) {
     for (let i = 0; i < n; i++) {
       if (!live(i) || !avoids(i)) continue;
-      const o = i * L.stride;
-      const px = view.sx(st[o + L.x]!), py = view.sy(st[o + L.x + 1]!), h = st[o + L.heading]!;
+      const o = i * STATE.STRIDE;
+      const px = view.sx(st[o + STATE.X]!), py = view.sy(st[o + STATE.X + 1]!), h = st[o + STATE.HEADING]!;
       ctx.fillStyle = pane.protocol === 'ffp' ? 'rgba(70, 110, 200, 0.10)' : 'rgba(70, 110, 200, 0.07)';
       ctx.beginPath(); ctx.arc(px, py, fr * view.scale, 0, 2 * Math.PI); ctx.fill();
       ctx.strokeStyle = 'rgba(70, 110, 200, 0.45)';
@@ -171,7 +141,10 @@ export function drawPane(
       ctx.setLineDash([6, 5]);
       ctx.lineWidth = 1.2;
       ctx.beginPath();
-      r.forEach((p, k) => (k === 0 ? ctx.moveTo(view.sx(p[0]), view.sy(p[1])) : ctx.lineTo(view.sx(p[0]), view.sy(p[1]))));
+      for (const [k, p] of r.entries()) {
+        if (k === 0) ctx.moveTo(view.sx(p[0]), view.sy(p[1]));
+        else ctx.lineTo(view.sx(p[0]), view.sy(p[1]));
+      }
       ctx.stroke();
       ctx.setLineDash([]);
       for (let k = 1; k < r.length; k++) {
@@ -187,22 +160,25 @@ export function drawPane(
   if (opt.trails) {
     for (let i = 0; i < n; i++) {
       const t = pane.trails[i]!;
-      if (t.xs.length < 2) continue;
+      if (t.length < 2) continue;
       ctx.strokeStyle = COLOURS[i % COLOURS.length]!;
       ctx.lineWidth = 2;
       ctx.beginPath();
-      ctx.moveTo(view.sx(t.xs[0]!), view.sy(t.ys[0]!));
-      for (let k = 1; k < t.xs.length; k++) ctx.lineTo(view.sx(t.xs[k]!), view.sy(t.ys[k]!));
-      const o = i * L.stride;
-      if (live(i)) ctx.lineTo(view.sx(st[o + L.x]!), view.sy(st[o + L.x + 1]!));
+      for (let k = 0; k < t.length; k++) {
+        const j = t.at(k);
+        if (k === 0) ctx.moveTo(view.sx(t.xs[j]!), view.sy(t.ys[j]!));
+        else ctx.lineTo(view.sx(t.xs[j]!), view.sy(t.ys[j]!));
+      }
+      const o = i * STATE.STRIDE;
+      if (live(i)) ctx.lineTo(view.sx(st[o + STATE.X]!), view.sy(st[o + STATE.X + 1]!));
       ctx.stroke();
     }
   }
 
   const small = n > 60;
   for (let i = 0; i < n; i++) {
-    const o = i * L.stride;
-    const px = view.sx(st[o + L.x]!), py = view.sy(st[o + L.x + 1]!), h = st[o + L.heading]!;
+    const o = i * STATE.STRIDE;
+    const px = view.sx(st[o + STATE.X]!), py = view.sy(st[o + STATE.X + 1]!), h = st[o + STATE.HEADING]!;
     const colour = COLOURS[i % COLOURS.length]!;
     if (!live(i)) {
       ctx.strokeStyle = '#999';
@@ -210,7 +186,7 @@ export function drawPane(
       ctx.beginPath(); ctx.moveTo(px - 4, py - 4); ctx.lineTo(px + 4, py + 4); ctx.moveTo(px + 4, py - 4); ctx.lineTo(px - 4, py + 4); ctx.stroke();
       continue;
     }
-    const violating = st[o + L.violating] === 1;
+    const violating = st[o + STATE.VIOLATING] === 1;
     ctx.strokeStyle = violating ? '#e00000' : 'rgba(0,0,0,0.35)';
     ctx.fillStyle = violating ? 'rgba(230, 0, 0, 0.25)' : 'transparent';
     ctx.lineWidth = violating ? 2 : 1;
@@ -218,9 +194,9 @@ export function drawPane(
 
     if (opt.vectors && avoids(i)) {
       const k = VECTOR_M_PER_MPS * view.scale;
-      arrow(ctx, px, py, st[o + L.attraction]! * k, -st[o + L.attraction + 1]! * k, '#1f5fd6');
-      arrow(ctx, px, py, st[o + L.repulsion]! * k, -st[o + L.repulsion + 1]! * k, '#d62020');
-      arrow(ctx, px, py, st[o + L.command]! * k, -st[o + L.command + 1]! * k, '#16a016');
+      arrow(ctx, px, py, st[o + STATE.ATTRACTION]! * k, -st[o + STATE.ATTRACTION + 1]! * k, '#1f5fd6');
+      arrow(ctx, px, py, st[o + STATE.REPULSION]! * k, -st[o + STATE.REPULSION + 1]! * k, '#d62020');
+      arrow(ctx, px, py, st[o + STATE.COMMAND]! * k, -st[o + STATE.COMMAND + 1]! * k, '#16a016');
     }
 
     // The icon: an arrowhead along the heading.
@@ -233,14 +209,14 @@ export function drawPane(
     ctx.lineTo(px - fx * size * 0.8 + fy * size * 0.8, py - fy * size * 0.8 - fx * size * 0.8);
     ctx.closePath();
     ctx.fillStyle = avoids(i) ? colour : '#ffffff';
-    ctx.strokeStyle = st[o + L.held] === 1 ? '#000' : avoids(i) ? '#ffffff' : colour;
-    ctx.lineWidth = st[o + L.held] === 1 ? 3 : 1.5;
+    ctx.strokeStyle = st[o + STATE.HELD] === 1 ? '#000' : avoids(i) ? '#ffffff' : colour;
+    ctx.lineWidth = st[o + STATE.HELD] === 1 ? 3 : 1.5;
     ctx.fill();
     ctx.stroke();
     if (!small) {
       ctx.fillStyle = '#333';
       ctx.font = '11px system-ui, sans-serif';
-      ctx.fillText(`${scenario.drones[i]!.id} ${st[o + L.x + 2]!.toFixed(0)} m`, px + 12, py - 8);
+      ctx.fillText(`${scenario.drones[i]!.id} ${st[o + STATE.X + 2]!.toFixed(0)} m`, px + 12, py - 8);
     }
   }
 

@@ -1,51 +1,96 @@
-// The simulation wrapper: two core `Sim`s (FFP and D-FFP) on one clock, the baseline, trails.
-// No physics here: every number comes from the WASM core.
+// The simulation wrapper: one core `Sim` per pane on one clock, their trails. No physics here:
+// every number comes from the WASM core; the per-frame state is a view into its memory.
 
-import * as core from '../pkg/dffp.js';
-import type { Layout, Params, ProtocolName, RunReport, Scenario } from './types';
+import { core, wasmMemory } from './core';
+import { STATE, STATUS, type Params, type ProtocolName, type RunReport, type Scenario } from './types';
 
-export const PROTOCOLS: ProtocolName[] = ['ffp', 'dffp'];
+/** The protocols of the two panes, left to right, when nothing else is asked. */
+export const DEFAULT_PROTOCOLS: ProtocolName[] = ['ffp', 'dffp'];
 
-/** Recent positions of one drone, for its trail (metres). */
-export interface Trail {
-  xs: number[];
-  ys: number[];
+/** One trail point per this many physics steps (0.1 s of flight at 0.02 s). */
+const TRAIL_EVERY_STEPS = 5;
+/** Trail points kept per pane, all drones together: the bound holds whatever the run's length,
+ * its drone count or any parameter, so a long run cannot grow the page's memory. */
+const TRAIL_BUDGET = 240_000;
+/** ... and at most this many per drone (10 minutes at one point per 0.1 s). */
+const TRAIL_MAX_PER_DRONE = 6000;
+
+/** The recent positions of one drone, a fixed-size ring (metres). */
+export class Trail {
+  readonly xs: Float64Array;
+  readonly ys: Float64Array;
+  /** Points stored (at most the capacity). */
+  length = 0;
+  /** Where the next point goes. */
+  private head = 0;
+
+  constructor(capacity: number) {
+    this.xs = new Float64Array(capacity);
+    this.ys = new Float64Array(capacity);
+  }
+
+  push(x: number, y: number): void {
+    const cap = this.xs.length;
+    if (cap === 0) return;
+    this.xs[this.head] = x;
+    this.ys[this.head] = y;
+    this.head = (this.head + 1) % cap;
+    if (this.length < cap) this.length++;
+  }
+
+  /** Index into xs/ys of the k-th oldest point stored. */
+  at(k: number): number {
+    const cap = this.xs.length;
+    return (this.head - this.length + k + cap) % cap;
+  }
+
+  clear(): void {
+    this.length = 0;
+    this.head = 0;
+  }
 }
-
-const TRAIL_EVERY_STEPS = 5; // one point per 0.1 s of flight
-const TRAIL_MAX = 6000;
 
 export class Pane {
   readonly protocol: ProtocolName;
-  sim: core.Sim;
-  state: Float64Array = new Float64Array(0);
-  trails: Trail[] = [];
+  readonly sim: core.Sim;
+  readonly n: number;
+  readonly trails: Trail[];
   report: RunReport | null = null;
+  private view: Float64Array = new Float64Array(0);
 
   constructor(protocol: ProtocolName, scenario: Scenario, params: Params, seed: number) {
     this.protocol = protocol;
     this.sim = new core.Sim(scenario, protocol, params, seed);
+    this.n = this.sim.droneCount();
+    const cap = Math.min(TRAIL_MAX_PER_DRONE, Math.floor(TRAIL_BUDGET / Math.max(1, this.n)));
+    this.trails = Array.from({ length: this.n }, () => new Trail(cap));
     this.refresh();
-    this.trails = Array.from({ length: this.sim.droneCount() }, () => ({ xs: [], ys: [] }));
     this.recordTrail();
   }
 
+  /** The per-frame state, `STATE.STRIDE` numbers per drone: a view into WASM memory, valid
+   * until the next call into the core that may allocate (refresh() renews it). */
+  get state(): Float64Array {
+    return this.view;
+  }
+
+  /** Has the core write the state, and renews the view if the memory moved or grew. */
   refresh(): void {
-    this.state = this.sim.state();
+    this.sim.refresh();
+    const ptr = this.sim.statePtr();
+    const len = this.sim.stateLen();
+    const buf = wasmMemory().buffer;
+    if (this.view.buffer !== buf || this.view.byteOffset !== ptr || this.view.length !== len) {
+      this.view = new Float64Array(buf, ptr, len);
+    }
   }
 
   recordTrail(): void {
-    const L = layout();
-    for (let i = 0; i < this.trails.length; i++) {
-      const t = this.trails[i]!;
-      const o = i * L.stride;
-      if (this.state[o + L.status] === 3) continue; // landed
-      t.xs.push(this.state[o + L.x]!);
-      t.ys.push(this.state[o + L.x + 1]!);
-      if (t.xs.length > TRAIL_MAX) {
-        t.xs.splice(0, t.xs.length - TRAIL_MAX);
-        t.ys.splice(0, t.ys.length - TRAIL_MAX);
-      }
+    const st = this.state;
+    for (let i = 0; i < this.n; i++) {
+      const o = i * STATE.STRIDE;
+      if (st[o + STATE.STATUS] === STATUS.Landed) continue;
+      this.trails[i]!.push(st[o + STATE.X]!, st[o + STATE.X + 1]!);
     }
   }
 
@@ -54,34 +99,36 @@ export class Pane {
   }
 }
 
-let cachedLayout: Layout | null = null;
-export function layout(): Layout {
-  cachedLayout ??= core.stateLayout() as Layout;
-  return cachedLayout;
-}
-
-/** Both panes, one scenario, one clock. */
+/** The panes, one scenario, one clock. */
 export class Lab {
-  scenario: Scenario;
+  readonly scenario: Scenario;
   params: Params;
-  seed: number;
-  panes: Pane[];
+  readonly seed: number;
+  readonly panes: Pane[];
+  /** The no-avoidance mission time, s, once a worker has flown it (null while it flies, or
+   * if even that run does not finish). */
   baseline: number | null = null;
   stepsDone = 0;
-  /** Drone held by a pointer, if any, and where. */
-  held: { index: number; x: number; y: number } | null = null;
+  /** The drone held by a pointer or the keyboard, if any, and where. */
+  held: { index: number; x: number; y: number; z: number } | null = null;
 
-  constructor(scenario: Scenario, params: Params, seed: number) {
+  constructor(scenario: Scenario, params: Params, seed: number, protocols: ProtocolName[] = DEFAULT_PROTOCOLS) {
     this.scenario = scenario;
     this.params = params;
     this.seed = seed;
-    this.panes = PROTOCOLS.map((p) => new Pane(p, scenario, params, seed));
-    this.computeBaseline();
+    const made: Pane[] = [];
+    try {
+      for (const p of protocols) made.push(new Pane(p, scenario, params, seed));
+    } catch (e) {
+      for (const p of made) p.free();
+      throw e;
+    }
+    this.panes = made;
     this.updateReports();
   }
 
-  computeBaseline(): void {
-    this.baseline = core.baselineTime(this.scenario, this.params, this.seed) ?? null;
+  get n(): number {
+    return this.panes[0]!.n;
   }
 
   get dt(): number {
@@ -96,12 +143,10 @@ export class Lab {
     return this.panes.every((p) => p.sim.done());
   }
 
-  /** Advances both panes by `n` physics steps (past the end only while a drone is held). */
+  /** Advances every pane by `n` physics steps (past the end only while a drone is held). */
   step(n: number): void {
     for (let k = 0; k < n; k++) {
-      const going = this.held !== null || !this.done;
-      if (!going) break;
-      // The core keeps a held drone where grab/moveHeld put it; only the end-of-run stop differs.
+      if (this.held === null && this.done) break;
       for (const p of this.panes) {
         if (this.held) p.sim.stepAlways(1);
         else p.sim.step(1);
@@ -117,18 +162,21 @@ export class Lab {
     for (const p of this.panes) p.refresh();
   }
 
-  grab(index: number, x: number, y: number): void {
-    this.held = { index, x, y };
-    for (const p of this.panes) p.sim.hold(index, x, y);
-    for (const p of this.panes) p.refresh();
+  /** Holds drone `index` at (x, y) m at its altitude, or at (x, y, z) when z is given. */
+  grab(index: number, x: number, y: number, z?: number): void {
+    const st = this.panes[0]!.state;
+    const alt = z ?? st[index * STATE.STRIDE + STATE.X + 2] ?? 0;
+    this.held = { index, x, y, z: alt };
+    this.moveHeld(x, y, alt);
   }
 
-  moveHeld(x: number, y: number): void {
+  moveHeld(x: number, y: number, z?: number): void {
     if (!this.held) return;
     this.held.x = x;
     this.held.y = y;
+    if (z !== undefined) this.held.z = z;
     for (const p of this.panes) {
-      p.sim.hold(this.held.index, x, y);
+      p.sim.holdAt(this.held.index, x, y, this.held.z);
       p.refresh();
     }
   }
@@ -145,7 +193,6 @@ export class Lab {
   setParams(params: Params): void {
     for (const p of this.panes) p.sim.setParams(params);
     this.params = params;
-    this.computeBaseline();
   }
 
   updateReports(): void {

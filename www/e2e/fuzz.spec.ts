@@ -1,0 +1,79 @@
+import { test, expect } from '@playwright/test';
+import { cli, open } from './helpers';
+import type { RunReport } from '../src/types';
+
+// PhET-style fuzzing: a minute of seeded random input (many events per frame), then the page
+// must be whole: no error anywhere, no NaN on it, a clock that runs, and the CLI's numbers.
+test('a minute of fuzzing leaves a live page with the CLI numbers', async ({ page }) => {
+  test.setTimeout(180_000);
+  const problems = await open(page, './?fuzz=7');
+  await page.waitForTimeout(60_000);
+  const stats = await page.evaluate(() => {
+    window.dffp.fuzz.stop();
+    return window.dffp.fuzz.stats();
+  });
+  expect(stats!.actions).toBeGreaterThan(3000);
+  expect(problems).toEqual([]);
+  // What a reader sees (innerText), not hidden templates: a NaN there is a NaN shown.
+  // biome-ignore lint/performance/useDomNodeTextContent: the visible text is the point
+  const text = await page.evaluate(() => document.body.innerText);
+  for (const bad of ['NaN', 'undefined', 'Infinity']) expect(text, `"${bad}" on the page`).not.toContain(bad);
+  await expect(page.locator('#crash')).toBeHidden();
+
+  // Back to the thesis's parameters and seed 5: Play moves the clock...
+  await page.getByRole('button', { name: 'Thesis defaults' }).click();
+  await page.evaluate(() => window.dffp.lab.load('CR90', { seed: 5 }));
+  await page.evaluate(() => window.dffp.lab.play());
+  const t0 = await page.evaluate(() => window.dffp.lab.time());
+  await page.waitForTimeout(1000);
+  expect(await page.evaluate(() => window.dffp.lab.time())).toBeGreaterThan(t0 + 0.5);
+  // ... and a run to the end gives the command line's reports, to the last digit.
+  const reports = await page.evaluate(async () => {
+    window.dffp.lab.pause();
+    await window.dffp.lab.runToEnd();
+    return window.dffp.lab.reports();
+  });
+  expect(reports[0]).toEqual(cli(['run', '--scenario', 'CR90', '--protocol', 'ffp', '--json']) as RunReport);
+  expect(reports[1]).toEqual(cli(['run', '--scenario', 'CR90', '--protocol', 'dffp', '--json']) as RunReport);
+});
+
+test('run to end, then another scenario: the fast-forward stays with the first', async ({ page }) => {
+  await open(page, './?scenario=TO');
+  await page.getByRole('button', { name: 'Run to end' }).click();
+  await page.getByRole('button', { name: 'HO', exact: true }).click();
+  await page.waitForTimeout(500);
+  // HO was not run to its end unasked, and Play still drives it.
+  expect(await page.evaluate(() => window.dffp.lab.time())).toBeLessThan(1);
+  await page.evaluate(() => window.dffp.lab.play());
+  await page.waitForTimeout(600);
+  expect(await page.evaluate(() => window.dffp.lab.time())).toBeGreaterThan(0.5);
+});
+
+test('an hour of simulated time keeps the buffers and the heap bounded', async ({ page }) => {
+  test.setTimeout(120_000);
+  await open(page, './');
+  // Two drones on a 36 km loop at 10 m/s: an hour of flight.
+  const loop = [[0, 0, 40], [9000, 0, 40], [9000, 9000, 40], [0, 9000, 40], [0, 0, 40]];
+  const scenario = {
+    name: 'hour',
+    time_limit_s: 3600,
+    drones: [
+      { id: 'a', route: loop },
+      { id: 'b', route: loop.map(([x, y, z]) => [x! + 300, y! + 300, z!]) },
+    ],
+  };
+  const out = await page.evaluate(async (s) => {
+    const mem = () => (performance as unknown as { memory: { usedJSHeapSize: number } }).memory.usedJSHeapSize;
+    const lab = window.dffp.lab;
+    lab.load(s);
+    const before = mem();
+    await lab.runToEnd();
+    return { time: lab.time(), chart: lab.chartPoints(), trails: lab.trailPoints(), before, after: mem() };
+  }, scenario);
+  expect(out.time).toBeGreaterThan(3599);
+  expect(out.chart).toBeLessThanOrEqual(1200);
+  // One point per 0.1 s would be 72,000; the ring holds 6,000 per drone.
+  expect(out.trails).toBeLessThanOrEqual(2 * 2 * 6000);
+  expect(out.after - out.before).toBeLessThan(30e6);
+  console.log(`heap before ${(out.before / 1e6).toFixed(1)} MB, after an hour ${(out.after / 1e6).toFixed(1)} MB`);
+});

@@ -1,0 +1,113 @@
+// The clock: play, pause, speed, one control step, run to the end. One frame loop draws both
+// panes; the simulated time it advances is the real time since the last frame times the speed,
+// clamped, so a hidden tab resumes where it was instead of racing to catch up.
+
+import type { App } from './app';
+import { byId } from './dom';
+import { crash, hasCrashed } from './errors';
+import { getParam } from './params';
+
+/** The longest frame step, s of real time. */
+const MAX_FRAME_S = 0.1;
+/** Physics steps between two yields in "run to end", so the page stays responsive. */
+const CHUNK_STEPS = 400;
+/** The speeds offered, as multiples of real time. */
+export const SPEEDS = [0.25, 0.5, 1, 2, 4, 8, 16] as const;
+
+export class Clock {
+  running = false;
+  speed = 4;
+  private acc = 0;
+  private last = 0;
+  /** The generation the fast-forward belongs to; it stops when another scenario is loaded. */
+  private ffGen: number | null = null;
+  private ff: Promise<void> | null = null;
+  private readonly app: App;
+
+  constructor(app: App) {
+    this.app = app;
+    app.on('loaded', () => {
+      this.acc = 0;
+    });
+  }
+
+  setRunning(on: boolean): void {
+    this.running = on;
+    const b = byId('play');
+    b.textContent = on ? '❚❚ Pause' : '▶ Play';
+    b.setAttribute('aria-pressed', String(on));
+  }
+
+  setSpeed(v: number): void {
+    if (!(SPEEDS as readonly number[]).includes(v)) return;
+    this.speed = v;
+    byId<HTMLSelectElement>('speed').value = String(v);
+  }
+
+  get fastForwarding(): boolean {
+    return this.ff !== null;
+  }
+
+  /** One control period (0.2 s by default). */
+  stepControl(): void {
+    const lab = this.app.lab;
+    const period = getParam(this.app.params, 'control.period_s');
+    lab.step(Math.max(1, Math.round(period / lab.dt)));
+    this.app.updateMetrics(true);
+    this.app.draw();
+  }
+
+  /** Runs every pane to the end in chunks, drawing as it goes; resolves when done, or when
+   * another scenario is loaded (which stops it). */
+  runToEnd(): Promise<void> {
+    if (this.ff && this.ffGen === this.app.generation) return this.ff;
+    const gen = this.app.generation;
+    this.ffGen = gen;
+    const ff = new Promise<void>((resolve) => {
+      const tick = () => {
+        if (hasCrashed() || gen !== this.app.generation) return resolve();
+        try {
+          this.app.lab.step(CHUNK_STEPS);
+          this.app.updateMetrics(true);
+        } catch (e) {
+          crash(e);
+          return resolve();
+        }
+        if (this.app.lab.done) resolve();
+        else setTimeout(tick, 0);
+      };
+      tick();
+    }).finally(() => {
+      if (this.ff === ff) {
+        this.ff = null;
+        this.ffGen = null;
+      }
+    });
+    this.ff = ff;
+    return ff;
+  }
+
+  frame = (now: number): void => {
+    if (hasCrashed()) return;
+    try {
+      const app = this.app;
+      const lab = app.lab;
+      const dt = Math.min(MAX_FRAME_S, Math.max(0, (now - (this.last || now)) / 1000));
+      this.last = now;
+      const ffHere = this.ff !== null && this.ffGen === app.generation;
+      if (this.running && !ffHere && (!lab.done || lab.held)) {
+        this.acc += dt * this.speed;
+        const n = Math.floor(this.acc / lab.dt);
+        this.acc -= n * lab.dt;
+        if (n > 0) lab.step(n);
+      } else this.acc = 0;
+      if (this.running && lab.done && !lab.held) this.setRunning(false);
+      app.updateMetrics(false);
+      app.draw();
+    } catch (e) {
+      crash(e);
+      return;
+    }
+    requestAnimationFrame(this.frame);
+  };
+}

@@ -1,0 +1,34 @@
+// World (metres, y north) to canvas CSS pixels (y down), fitted to a scenario's routes.
+
+import type { Scenario } from './types';
+
+/** World (m, y north) to canvas CSS pixels (y down). */
+export class View {
+  cx = 0;
+  cy = 0;
+  scale = 1; // px per metre
+  width = 1;
+  height = 1;
+
+  fit(scenario: Scenario, width: number, height: number, margin: number): void {
+    let x0 = Infinity, y0 = Infinity, x1 = -Infinity, y1 = -Infinity;
+    for (const d of scenario.drones) {
+      for (const p of d.route) {
+        x0 = Math.min(x0, p[0]); x1 = Math.max(x1, p[0]);
+        y0 = Math.min(y0, p[1]); y1 = Math.max(y1, p[1]);
+      }
+    }
+    x0 -= margin; x1 += margin; y0 -= margin; y1 += margin;
+    this.width = width;
+    this.height = height;
+    this.cx = (x0 + x1) / 2;
+    this.cy = (y0 + y1) / 2;
+    this.scale = Math.max(1e-3, Math.min(width / (x1 - x0), height / (y1 - y0)));
+  }
+
+  sx(x: number): number { return this.width / 2 + (x - this.cx) * this.scale; }
+  sy(y: number): number { return this.height / 2 - (y - this.cy) * this.scale; }
+  wx(px: number): number { return this.cx + (px - this.width / 2) / this.scale; }
+  wy(py: number): number { return this.cy - (py - this.height / 2) / this.scale; }
+}
+
