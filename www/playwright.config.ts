@@ -8,6 +8,9 @@ const chrome = JSON.parse(readFileSync(new URL('../webdriver.json', import.meta.
   args: string[];
 };
 
+// One port per checkout when several run their tests at once: DFFP_TEST_PORT=4180 npm test.
+const port = Number(process.env.DFFP_TEST_PORT ?? 4173);
+
 export default defineConfig({
   testDir: './e2e',
   timeout: 60_000,
@@ -16,15 +19,15 @@ export default defineConfig({
   reporter: [['list']],
   outputDir: '../test-results',
   use: {
-    baseURL: 'http://127.0.0.1:4173/',
+    baseURL: `http://127.0.0.1:${port}/`,
     browserName: 'chromium',
     viewport: { width: 1400, height: 1000 },
     launchOptions: { executablePath: process.env.CHROMIUM_PATH ?? chrome.binary, args: chrome.args },
   },
   webServer: {
-    command: 'npx vite preview --config www/vite.config.ts --host 127.0.0.1 --port 4173 --strictPort',
+    command: `npx vite preview --config www/vite.config.ts --host 127.0.0.1 --port ${port} --strictPort`,
     cwd: '..',
-    url: 'http://127.0.0.1:4173/',
+    url: `http://127.0.0.1:${port}/`,
     reuseExistingServer: false,
     timeout: 60_000,
   },
