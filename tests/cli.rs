@@ -281,6 +281,27 @@ fn every_bad_input_is_one_line_and_exit_2() {
             "error names the file"
         );
     }
+    // The seed and the drone count are checked by the same core functions as in the browser.
+    fails(
+        &["run", "--scenario", "CR90", "--seed", "abc"],
+        None,
+        "error: seed: must be a whole number from 0 to 2^53 - 1 (got abc)",
+    );
+    fails(
+        &["run", "--scenario", "CR90", "--seed=-1"],
+        None,
+        "seed: must be a whole number from 0 to 2^53 - 1 (got -1)",
+    );
+    fails(
+        &["table", "--seed", "9007199254740992"],
+        None,
+        "seed: must be a whole number",
+    );
+    fails(
+        &["run", "--scenario", "HO", "--drones", "3"],
+        None,
+        "error: drones: only applies to the scenario \"random\"",
+    );
     fails(&["run"], None, "--scenario");
     fails(&["frobnicate"], None, "unrecognized subcommand");
     fails(
