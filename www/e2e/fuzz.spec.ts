@@ -23,6 +23,7 @@ test('a minute of fuzzing leaves a live page with the CLI numbers', async ({ pag
   // Back to the thesis's parameters and seed 5: Play moves the clock...
   await page.getByRole('button', { name: 'Thesis defaults' }).click();
   await page.evaluate(() => window.dffp.lab.load('CR90', { seed: 5 }));
+  await page.locator('#speed').selectOption('1');
   await page.evaluate(() => window.dffp.lab.play());
   const t0 = await page.evaluate(() => window.dffp.lab.time());
   await page.waitForTimeout(1000);

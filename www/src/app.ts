@@ -38,12 +38,17 @@ export class App {
   readonly opt: DrawOptions = { vectors: false, fields: true, trails: true, routes: true };
   readonly canvases: HTMLCanvasElement[];
   readonly views: View[];
+  /** Workers for whole runs (dffp.run, the experiments). */
   readonly pool = new Pool();
+  /** One worker for the live panes' baseline, so that a new scenario can stop a long flight
+   * for the old one without touching anything else. */
+  private readonly baselines = new Pool(1);
   readonly chart: SeparationChart;
   private readonly sliders: Sliders;
   private readonly buttons: Map<string, HTMLButtonElement>;
   private field: FieldShapes | null = null;
   private baselineFor = '';
+  private baselineBusy = false;
   private baselineWaiters: ((v: number | null) => void)[] = [];
   private lastMetrics = 0;
   private readonly listeners: Record<'loaded' | 'changed', Listener[]> = { loaded: [], changed: [] };
@@ -98,6 +103,10 @@ export class App {
     this.lab = lab;
     this.generation++;
     this.baselineFor = '';
+    if (this.baselineBusy) {
+      this.baselines.cancel();
+      this.baselineBusy = false;
+    }
     showError(null);
     for (const [n, b] of this.buttons) b.setAttribute('aria-pressed', String(n === s.name));
     byId('description').textContent = s.description;
@@ -129,27 +138,42 @@ export class App {
   }
 
   /** Flies the no-avoidance baseline in a worker when what it depends on changed; the page
-   * goes on meanwhile and the overheads appear when it lands. */
+   * goes on meanwhile and the overheads appear when it lands. One flight at a time: a slider
+   * dragged through fifty values while a 1,000-drone baseline flies queues one more flight,
+   * for the last value, not fifty. */
   private requestBaseline(): void {
     const key = baselineKey(this.params);
     if (key === this.baselineFor) return;
     this.baselineFor = key;
+    this.lab.baseline = null;
+    if (this.baselineBusy) return;
+    this.baselineBusy = true;
     const gen = this.generation;
     const lab = this.lab;
-    lab.baseline = null;
-    this.pool
-      .call('baselineTime', { scenario: lab.scenario, params: this.params, seed: lab.seed })
-      .then(
-        (v) => {
-          if (gen !== this.generation || key !== this.baselineFor) return;
-          lab.baseline = v ?? null;
-          this.updateMetrics(true);
-          for (const w of this.baselineWaiters.splice(0)) w(lab.baseline);
-        },
-        (e) => {
-          if (!(e instanceof Cancelled)) showError(`baseline: ${errorText(e)}`);
-        },
-      );
+    const params = this.params;
+    const landed = (v: number | null) => {
+      this.baselineBusy = false;
+      if (gen !== this.generation) return this.requestBaselineAgain();
+      if (baselineKey(this.params) !== key) return this.requestBaselineAgain();
+      lab.baseline = v;
+      this.updateMetrics(true);
+      for (const w of this.baselineWaiters.splice(0)) w(lab.baseline);
+    };
+    this.baselines.call('baselineTime', { scenario: lab.scenario, params, seed: lab.seed }).then(
+      (v) => landed(v ?? null),
+      (e) => {
+        // Cancelled by a load, which has already started the new lab's own flight.
+        if (e instanceof Cancelled) return;
+        this.baselineBusy = false;
+        showError(`baseline: ${errorText(e)}`);
+      },
+    );
+  }
+
+  /** A flight for the current lab and parameters, after one for older ones landed. */
+  private requestBaselineAgain(): void {
+    this.baselineFor = '';
+    this.requestBaseline();
   }
 
   /** Resolves with the baseline of the current lab once it is known. */

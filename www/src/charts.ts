@@ -53,6 +53,9 @@ export class SeparationChart {
         { label: 'collision distance', stroke: '#d55e00', dash: [4, 4], width: 1, value: () => `${this.safety} m` },
       ],
       legend: { show: true, live: true },
+      // No drag-to-zoom: the time axis always runs from 0 to now, so no selection can leave it
+      // a degenerate range (and the chart is read at a glance, not explored).
+      cursor: { drag: { x: false, y: false, setScale: false } },
     };
     this.plot = new uPlot(opts, this.data(), this.el);
   }

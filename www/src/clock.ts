@@ -9,8 +9,9 @@ import { getParam } from './params';
 
 /** The longest frame step, s of real time. */
 const MAX_FRAME_S = 0.1;
-/** Physics steps between two yields in "run to end", so the page stays responsive. */
-const CHUNK_STEPS = 400;
+/** "Run to end" steps for this long (ms) between two yields, so the page stays responsive
+ * whatever the drone count (a fixed number of steps is 10 ms with 2 drones, a second with 1,000). */
+const SLICE_MS = 30;
 /** The speeds offered, as multiples of real time. */
 export const SPEEDS = [0.25, 0.5, 1, 2, 4, 8, 16] as const;
 
@@ -67,7 +68,9 @@ export class Clock {
       const tick = () => {
         if (hasCrashed() || gen !== this.app.generation) return resolve();
         try {
-          this.app.lab.step(CHUNK_STEPS);
+          const t0 = performance.now();
+          const lab = this.app.lab;
+          while (!lab.done && performance.now() - t0 < SLICE_MS) lab.step(10);
           this.app.updateMetrics(true);
         } catch (e) {
           crash(e);
