@@ -3,7 +3,7 @@
 
 use clap::{Parser, Subcommand};
 use dffp::experiments::sweep::{self, SweepGrid, SweepResult};
-use dffp::experiments::{self, text};
+use dffp::experiments::{self, compare, tables, text};
 use dffp::request::resolve_run;
 use dffp::scenario::source::{is_file_name, parse_seed, ScenarioSource};
 use dffp::scenario::{self, random};
@@ -35,6 +35,10 @@ struct Common {
     /// Print JSON instead of a table.
     #[arg(long)]
     json: bool,
+    /// Fly the ArduSim-like model (velocity lag, whole-metre beacons, 4 Hz telemetry; see
+    /// the README), as `{"ardusim": {"enabled": true}}` in a parameters file.
+    #[arg(long)]
+    ardusim: bool,
 }
 
 #[derive(Subcommand)]
@@ -63,7 +67,7 @@ enum Cmd {
         /// A built-in name (CR90, SD45, OD45, HO, TO, 3D), `random`, or a .json / .kml file.
         #[arg(long)]
         scenario: String,
-        /// none, ffp or dffp.
+        /// none, ffp, dffp, sdffp (our safe variant) or orca (the velocity-obstacle reference).
         #[arg(long, default_value = "dffp")]
         protocol: String,
         /// Drones, for `--scenario random`.
@@ -76,11 +80,40 @@ enum Cmd {
     Table {
         #[command(flatten)]
         common: Common,
+        /// The protocols to fly besides none (comma-separated); other than ffp,dffp the table
+        /// is printed without the thesis's columns.
+        #[arg(long, default_value = "ffp,dffp")]
+        protocols: String,
     },
     /// Table 5.2: D-FFP random missions of 10, 25 and 50 drones.
     Random {
         #[command(flatten)]
         common: Common,
+        /// The protocols to fly (comma-separated); other than dffp, one row per protocol.
+        #[arg(long, default_value = "dffp")]
+        protocols: String,
+    },
+    /// Every protocol on the canonical conflicts, the hard cases and random missions, over
+    /// many seeds: mean and worst overhead and separation, LoS, conflicts, stalls.
+    Compare {
+        /// Protocols (comma-separated).
+        #[arg(long, default_value = "ffp,dffp,sdffp,orca")]
+        protocols: String,
+        /// Cases (comma-separated): built-in names, `thesis`, `hard`, `randomN`.
+        #[arg(long, default_value = "thesis,hard,random10,random25,random50")]
+        scenarios: String,
+        /// Seeds 1 to N.
+        #[arg(long, default_value_t = 30)]
+        seeds: u64,
+        /// Parameters file (JSON); absent fields keep their defaults.
+        #[arg(long, value_name = "FILE")]
+        params: Option<String>,
+        /// Fly the ArduSim-like model.
+        #[arg(long)]
+        ardusim: bool,
+        /// Print JSON.
+        #[arg(long)]
+        json: bool,
     },
     /// Table 4.1's sweep: 81 D-FFP settings x 4 missions, ranked.
     Sweep {
@@ -125,6 +158,13 @@ fn load_params(path: &Option<String>) -> Result<Params> {
     }
 }
 
+/// The parameters file, with the ArduSim-like model switched on by `--ardusim`.
+fn params_with(path: &Option<String>, ardusim: bool) -> Result<Params> {
+    let mut p = load_params(path)?;
+    p.ardusim.enabled |= ardusim;
+    Ok(p)
+}
+
 /// `--scenario`: a file is read and parsed here (the only thing the CLI adds); a name is
 /// resolved by the core like the browser's.
 fn source(spec: &str) -> Result<ScenarioSource> {
@@ -149,7 +189,7 @@ fn cmd_run(spec: &str, protocol: &str, drones: Option<usize>, c: &Common) -> Res
     let r = resolve_run(
         &source(spec)?,
         protocol,
-        Some(load_params(&c.params)?),
+        Some(params_with(&c.params, c.ardusim)?),
         Some(seed),
         drones,
     )?;
@@ -162,26 +202,76 @@ fn cmd_run(spec: &str, protocol: &str, drones: Option<usize>, c: &Common) -> Res
     Ok(())
 }
 
-fn cmd_table(c: &Common) -> Result<()> {
+fn cmd_table(c: &Common, protocols: &str) -> Result<()> {
     let seed = parse_seed(&c.seed)?;
-    let params = load_params(&c.params)?;
-    let runs = experiments::table(&params, seed)?;
+    let params = params_with(&c.params, c.ardusim)?;
+    let protocols = Protocol::parse_list(protocols)?;
+    let thesis = protocols == [Protocol::Ffp, Protocol::Dffp];
+    let runs = experiments::table_of(&params, seed, &protocols)?;
     out(&if c.json {
         json(&runs)
+    } else if thesis {
+        format!(
+            "{}\n\n{}",
+            text::table_5_1(&runs, seed, params.metrics.collision_distance_m),
+            tables::field_metrics(&runs, params.metrics.lookahead_s)
+        )
     } else {
-        text::table_5_1(&runs, seed, params.metrics.collision_distance_m)
+        format!(
+            "{}\n\n{}",
+            tables::table_of(&runs, &protocols, seed),
+            tables::field_metrics(&runs, params.metrics.lookahead_s)
+        )
     });
     Ok(())
 }
 
-fn cmd_random(c: &Common) -> Result<()> {
+fn cmd_random(c: &Common, protocols: &str) -> Result<()> {
     let seed = parse_seed(&c.seed)?;
-    let params = load_params(&c.params)?;
-    let runs = experiments::random_table(&params, seed)?;
+    let params = params_with(&c.params, c.ardusim)?;
+    let protocols = Protocol::parse_list(protocols)?;
+    let runs = experiments::random_table_of(&params, seed, &protocols)?;
     out(&if c.json {
         json(&runs)
+    } else if protocols == [Protocol::Dffp] {
+        format!(
+            "{}\n\n{}",
+            text::table_5_2(&runs, seed),
+            tables::field_metrics(&runs, params.metrics.lookahead_s)
+        )
     } else {
-        text::table_5_2(&runs, seed)
+        format!(
+            "{}\n\n{}",
+            tables::random_of(&runs, seed),
+            tables::field_metrics(&runs, params.metrics.lookahead_s)
+        )
+    });
+    Ok(())
+}
+
+fn cmd_compare(
+    protocols: &str,
+    scenarios: &str,
+    seeds: u64,
+    params: &Option<String>,
+    ardusim: bool,
+    as_json: bool,
+) -> Result<()> {
+    let params = params_with(params, ardusim)?;
+    let protocols = Protocol::parse_list(protocols)?;
+    let cases = compare::parse_cases(scenarios)?;
+    if !(1..=10_000).contains(&seeds) {
+        return Err(Error::field(
+            "--seeds",
+            format!("must be from 1 to 10000 (got {seeds})"),
+        ));
+    }
+    let seeds: Vec<u64> = (1..=seeds).collect();
+    let result = compare::compare(&cases, &protocols, &params, &seeds, sweep::default_threads())?;
+    out(&if as_json {
+        json(&result)
+    } else {
+        compare::text(&result)
     });
     Ok(())
 }
@@ -224,7 +314,7 @@ fn sweep_csv(result: &SweepResult) -> String {
 
 fn cmd_sweep(c: &Common, csv: &Option<String>, top: usize) -> Result<()> {
     let seed = parse_seed(&c.seed)?;
-    let params = load_params(&c.params)?;
+    let params = params_with(&c.params, c.ardusim)?;
     let result = run_sweep(&params, seed)?;
     if let Some(path) = csv {
         std::fs::write(path, sweep_csv(&result))
@@ -399,8 +489,16 @@ pub fn main() -> ExitCode {
             drones,
             common,
         } => cmd_run(scenario, protocol, *drones, common),
-        Cmd::Table { common } => cmd_table(common),
-        Cmd::Random { common } => cmd_random(common),
+        Cmd::Table { common, protocols } => cmd_table(common, protocols),
+        Cmd::Random { common, protocols } => cmd_random(common, protocols),
+        Cmd::Compare {
+            protocols,
+            scenarios,
+            seeds,
+            params,
+            ardusim,
+            json,
+        } => cmd_compare(protocols, scenarios, *seeds, params, *ardusim, *json),
         Cmd::Sweep { common, csv, top } => cmd_sweep(common, csv, *top),
         Cmd::Step => cmd_step(),
         Cmd::Bench { json, seconds } => cmd_bench(*json, *seconds),

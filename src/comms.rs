@@ -36,6 +36,18 @@ pub struct Channel {
     sigma: f64,
     latency_ticks: u64,
     timeout_ticks: u64,
+    /// The ArduSim-like model's truncation of beaconed coordinates, m (0: none).
+    quantum: f64,
+}
+
+/// The truncation step of beaconed coordinates in force, m: ArduSim's whole metres when the
+/// ArduSim-like model is on, else none.
+fn quantum(p: &Params) -> f64 {
+    if p.ardusim.enabled {
+        p.ardusim.beacon_quantum_m
+    } else {
+        0.0
+    }
 }
 
 impl Channel {
@@ -50,6 +62,7 @@ impl Channel {
             sigma: p.comms.noise_sigma_m,
             latency_ticks: p.latency_ticks(),
             timeout_ticks: (p.comms.timeout_s / p.drone.physics_dt_s).round() as u64,
+            quantum: quantum(p),
         }
     }
 
@@ -59,6 +72,7 @@ impl Channel {
         self.sigma = p.comms.noise_sigma_m;
         self.latency_ticks = p.latency_ticks();
         self.timeout_ticks = (p.comms.timeout_s / p.drone.physics_dt_s).round() as u64;
+        self.quantum = quantum(p);
     }
 
     /// Whether packets can be lost at all (when not, the newest delivered beacon is always heard).
@@ -81,6 +95,7 @@ impl Channel {
         } else {
             pos
         };
+        let pos = crate::sim::ardusim::quantize(pos, self.quantum);
         let Some(h) = self.histories.get_mut(sender) else {
             return;
         };

@@ -31,6 +31,12 @@ pub struct Params {
     pub comms: CommsParams,
     /// Thresholds used only for measuring, never for flying.
     pub metrics: MetricsParams,
+    /// Our safe variant of D-FFP (protocol `sdffp`): what it adds to the `dffp` section's field.
+    pub sdffp: SdffpParams,
+    /// The velocity-obstacle reference (protocol `orca`).
+    pub orca: OrcaParams,
+    /// The optional ArduSim-like model (off by default).
+    pub ardusim: ArduSimParams,
 }
 
 /// FFP: gamma(d) = 1 inside `fr_dist`, falling as 1 - ((d - fr_dist)/alpha)^2 to 0 at fr_dist + alpha.
@@ -181,17 +187,31 @@ impl Default for CommsParams {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, TS)]
 #[serde(default, deny_unknown_fields)]
 pub struct MetricsParams {
-    /// Two airborne drones closer than this are a possible collision, m. 10 m: ArduSim's threshold.
+    /// Two airborne drones closer than this are a possible collision (and a loss of separation),
+    /// m. 10 m: ArduSim's threshold.
     pub collision_distance_m: f64,
+    /// How far ahead a conflict is predicted, s: a pair whose straight-line extrapolation comes
+    /// inside the collision distance within this time is in conflict. 30 s: a few times the
+    /// 4 to 8 s two of these drones need to stop or swerve at 10 m/s (issue 10's setting;
+    /// BlueSky's 300 s is for airliners).
+    pub lookahead_s: f64,
+    /// How often conflicts are detected, s: a multiple of the physics step. 1 s, BlueSky's
+    /// `asas_dt`; the prediction looks 30 s ahead, so a finer interval changes little but costs.
+    pub conflict_interval_s: f64,
 }
 
 impl Default for MetricsParams {
     fn default() -> Self {
         MetricsParams {
             collision_distance_m: 10.0,
+            lookahead_s: 30.0,
+            conflict_interval_s: 1.0,
         }
     }
 }
+
+mod research;
+pub use research::{ArduSimParams, OrcaParams, SdffpParams};
 
 /// Integer number of physics steps in `period`, or an error naming `field`.
 fn ticks_of(field: &str, period: f64, dt: f64) -> Result<u64> {
@@ -273,7 +293,18 @@ impl Params {
             "metrics.collision_distance_m",
             self.metrics.collision_distance_m,
         )?;
+        in_range("metrics.lookahead_s", self.metrics.lookahead_s, 0.0, 3600.0)?;
+        positive(
+            "metrics.conflict_interval_s",
+            self.metrics.conflict_interval_s,
+        )?;
+        self.validate_research()?;
         ticks_of("control.period_s", c.period_s, m.physics_dt_s)?;
+        ticks_of(
+            "metrics.conflict_interval_s",
+            self.metrics.conflict_interval_s,
+            m.physics_dt_s,
+        )?;
         ticks_of("comms.beacon_period_s", k.beacon_period_s, m.physics_dt_s)?;
         Ok(())
     }
@@ -334,6 +365,21 @@ impl Params {
             "comms.latency_s" => &mut k.latency_s,
             "comms.noise_sigma_m" => &mut k.noise_sigma_m,
             "metrics.collision_distance_m" => &mut self.metrics.collision_distance_m,
+            "metrics.lookahead_s" => &mut self.metrics.lookahead_s,
+            "metrics.conflict_interval_s" => &mut self.metrics.conflict_interval_s,
+            // Our additions (src/params/research.rs).
+            "sdffp.core_m" => &mut self.sdffp.core_m,
+            "sdffp.core_falloff_m" => &mut self.sdffp.core_falloff_m,
+            "sdffp.swirl" => &mut self.sdffp.swirl,
+            "sdffp.horizon_s" => &mut self.sdffp.horizon_s,
+            "sdffp.protected_m" => &mut self.sdffp.protected_m,
+            "sdffp.velocity_window_s" => &mut self.sdffp.velocity_window_s,
+            "orca.time_horizon_s" => &mut self.orca.time_horizon_s,
+            "orca.radius_m" => &mut self.orca.radius_m,
+            "orca.velocity_window_s" => &mut self.orca.velocity_window_s,
+            "ardusim.velocity_tau_s" => &mut self.ardusim.velocity_tau_s,
+            "ardusim.beacon_quantum_m" => &mut self.ardusim.beacon_quantum_m,
+            "ardusim.telemetry_period_s" => &mut self.ardusim.telemetry_period_s,
             _ => return None,
         })
     }

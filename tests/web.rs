@@ -83,7 +83,7 @@ fn bad_input_throws_the_core_message() {
     let e = Sim::new(JsValue::from_str("HO"), "magnet", JsValue::UNDEFINED, 5.0).unwrap_err();
     assert_eq!(
         message(e),
-        "protocol: unknown protocol \"magnet\" (expected none, ffp or dffp)"
+        "protocol: unknown protocol \"magnet\" (expected none, ffp, dffp, sdffp or orca)"
     );
     let params = js_sys::JSON::parse(r#"{"dffp": {"dir_ratio": 2}}"#).unwrap();
     let e = Sim::new(JsValue::from_str("HO"), "dffp", params, 5.0).unwrap_err();

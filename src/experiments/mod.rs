@@ -4,8 +4,13 @@
 //! - [`thesis`]: the published figures, to print beside ours.
 //! - [`sweep`]: the grid of D-FFP settings, run on every core, ranked.
 //! - [`text`]: the tables as the command line prints them.
+//! - [`compare`]: beyond the thesis, every protocol on the canonical and hard cases and random
+//!   missions over many seeds, with the field's metrics (native only).
 
+#[cfg(not(target_arch = "wasm32"))]
+pub mod compare;
 pub mod sweep;
+pub mod tables;
 pub mod text;
 pub mod thesis;
 
@@ -13,7 +18,7 @@ use crate::error::{Error, Result};
 use crate::params::Params;
 use crate::protocol::Protocol;
 use crate::scenario::{builtin, random, Scenario};
-use crate::sim::{baseline_time, run_with_baseline, RunReport};
+use crate::sim::{baseline, run_with_baseline, RunReport};
 
 pub use thesis::{ThesisRow, THESIS_TABLE_5_1, THESIS_TABLE_5_2};
 
@@ -27,12 +32,19 @@ pub(crate) fn canonical(name: &str) -> Result<Scenario> {
 
 /// Table 5.1 on this model: for each canonical scenario, runs under none, FFP and D-FFP.
 pub fn table(params: &Params, seed: u64) -> Result<Vec<RunReport>> {
+    table_of(params, seed, &[Protocol::Ffp, Protocol::Dffp])
+}
+
+/// Table 5.1 with any protocols: for each canonical scenario the `none` run, then one run per
+/// protocol of `protocols` (in that order; `none` there is not flown twice).
+pub fn table_of(params: &Params, seed: u64, protocols: &[Protocol]) -> Result<Vec<RunReport>> {
     let mut out = Vec::new();
     for name in CANONICAL {
         let s = canonical(name)?;
-        let base = baseline_time(&s, params, seed)?;
-        for p in Protocol::ALL {
-            out.push(run_with_baseline(&s, p, params, seed, base)?);
+        let base = baseline(&s, params, seed)?;
+        out.push(run_with_baseline(&s, Protocol::None, params, seed, &base)?);
+        for &p in protocols.iter().filter(|&&p| p != Protocol::None) {
+            out.push(run_with_baseline(&s, p, params, seed, &base)?);
         }
     }
     Ok(out)
@@ -45,11 +57,22 @@ pub fn random_sizes() -> impl Iterator<Item = usize> {
 
 /// Table 5.2 on this model: D-FFP random missions of 10, 25 and 50 drones from one seed.
 pub fn random_table(params: &Params, seed: u64) -> Result<Vec<RunReport>> {
+    random_table_of(params, seed, &[Protocol::Dffp])
+}
+
+/// Table 5.2 with any protocols: for each size, one run per protocol, in that order.
+pub fn random_table_of(
+    params: &Params,
+    seed: u64,
+    protocols: &[Protocol],
+) -> Result<Vec<RunReport>> {
     let mut out = Vec::new();
     for n in random_sizes() {
         let s = random::generate(n, seed)?;
-        let base = baseline_time(&s, params, seed)?;
-        out.push(run_with_baseline(&s, Protocol::Dffp, params, seed, base)?);
+        let base = baseline(&s, params, seed)?;
+        for &p in protocols {
+            out.push(run_with_baseline(&s, p, params, seed, &base)?);
+        }
     }
     Ok(out)
 }

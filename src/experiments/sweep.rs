@@ -7,7 +7,7 @@ use crate::error::{Error, Result};
 use crate::params::{DffpParams, Params};
 use crate::protocol::Protocol;
 use crate::scenario::Scenario;
-use crate::sim::{baseline_time, round6, run_with_baseline, RunReport};
+use crate::sim::{baseline, round6, run_with_baseline, Baseline, RunReport};
 use serde::{Deserialize, Serialize};
 use ts_rs::TS;
 
@@ -131,12 +131,12 @@ impl SweepGrid {
 }
 
 /// The sweep's missions with their baselines, computed once for the whole grid.
-pub fn missions(params: &Params, seed: u64) -> Result<Vec<(Scenario, Option<f64>)>> {
+pub fn missions(params: &Params, seed: u64) -> Result<Vec<(Scenario, Baseline)>> {
     SWEEP_MISSIONS
         .iter()
         .map(|n| {
             let s = canonical(n)?;
-            let b = baseline_time(&s, params, seed)?;
+            let b = baseline(&s, params, seed)?;
             Ok((s, b))
         })
         .collect()
@@ -153,6 +153,8 @@ pub struct SweepRow {
     pub min_separation_m: Option<f64>,
     /// Every mission completed and stayed at or above the collision distance.
     pub safe: bool,
+    /// Losses of separation over the missions (see `RunReport::los_events`).
+    pub los_events: u64,
     /// The runs, in [`SWEEP_MISSIONS`] order.
     pub runs: Vec<RunReport>,
 }
@@ -160,14 +162,14 @@ pub struct SweepRow {
 /// Flies one setting on the sweep's missions.
 pub fn run_setting(
     setting: Setting,
-    missions: &[(Scenario, Option<f64>)],
+    missions: &[(Scenario, Baseline)],
     params: &Params,
     seed: u64,
 ) -> Result<SweepRow> {
     let p = setting.apply(params);
     let mut runs = Vec::new();
     for (s, base) in missions {
-        runs.push(run_with_baseline(s, Protocol::Dffp, &p, seed, *base)?);
+        runs.push(run_with_baseline(s, Protocol::Dffp, &p, seed, base)?);
     }
     let total = runs
         .iter()
@@ -187,6 +189,7 @@ pub fn run_setting(
         total_overhead_s: total,
         min_separation_m: min,
         safe,
+        los_events: runs.iter().map(|r| r.los_events).sum(),
         runs,
     })
 }
@@ -212,7 +215,7 @@ pub fn default_threads() -> usize {
 /// whatever the thread count (one thread runs here, without spawning: the browser's case).
 pub fn run_settings(
     settings: &[Setting],
-    missions: &[(Scenario, Option<f64>)],
+    missions: &[(Scenario, Baseline)],
     params: &Params,
     seed: u64,
     threads: usize,

@@ -192,12 +192,12 @@ pub fn sweep(result: &SweepResult, top: usize, collision_distance_m: f64) -> Str
             "{} settings keep all four missions at or above {collision_distance_m} m. Ranked by total overhead:",
             result.safe_settings
         ),
-        "rank  fr_dist  alpha  dir_factor  dir_ratio  total ST s  min sep m  safe   CR90 / SD45 / OD45 / HO ST s".to_string(),
+        "rank  fr_dist  alpha  dir_factor  dir_ratio  total ST s  min sep m  safe  LoS   CR90 / SD45 / OD45 / HO ST s".to_string(),
     ];
     for (k, r) in result.ranked.iter().take(top).enumerate() {
         let per: Vec<String> = r.runs.iter().map(|m| opt(m.overhead_s, 0, 2)).collect();
         lines.push(format!(
-            "{:>4} {:>8} {:>6} {:>11} {:>10} {} {} {:>5}   {}",
+            "{:>4} {:>8} {:>6} {:>11} {:>10} {} {} {:>5} {:>4}   {}",
             k + 1,
             r.setting.fr_dist,
             r.setting.alpha,
@@ -206,6 +206,7 @@ pub fn sweep(result: &SweepResult, top: usize, collision_distance_m: f64) -> Str
             opt(r.total_overhead_s, 11, 2),
             opt(r.min_separation_m, 10, 2),
             if r.safe { "yes" } else { "no" },
+            r.los_events,
             per.join(" / ")
         ));
     }

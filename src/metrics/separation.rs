@@ -21,6 +21,8 @@ pub struct Separation {
     /// Side of the square holding every indexed drone, m: no nearest-neighbour search goes past it.
     extent: f64,
     near: Vec<u32>,
+    /// The pairs closer than the collision distance at the last observation, (i, j, d), i < j.
+    inside: Vec<(u32, u32, f64)>,
 }
 
 /// Cell size of the separation grid, m: a few collision distances, so that the usual query
@@ -40,6 +42,7 @@ impl Separation {
             air: Vec::new(),
             extent: 0.0,
             near: Vec::new(),
+            inside: Vec::new(),
         }
     }
 
@@ -79,6 +82,7 @@ impl Separation {
     /// minimum so far (or the collision distance), which after the first steps is a few cells.
     pub fn observe(&mut self, drones: impl IntoIterator<Item = (DVec3, bool)>) {
         self.reindex(drones);
+        self.inside.clear();
         if self.points.len() < 2 {
             return;
         }
@@ -103,6 +107,7 @@ impl Separation {
                 }
                 if d < self.collision_distance && i < j {
                     self.pairs.insert((i as u32, j as u32));
+                    self.inside.push((i as u32, j as u32, d));
                 }
             }
             if let Some(slot) = self.per_drone.get_mut(i) {
@@ -154,6 +159,12 @@ impl Separation {
     /// Distinct pairs that came closer than the collision distance.
     pub fn collisions(&self) -> usize {
         self.pairs.len()
+    }
+
+    /// The pairs closer than the collision distance at the last observation, (i, j, d) with
+    /// i < j: what the loss-of-separation measures ([`super::Los`]) count.
+    pub fn inside(&self) -> &[(u32, u32, f64)] {
+        &self.inside
     }
 
     /// The pairs themselves, as drone indices (lower first).

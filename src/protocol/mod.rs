@@ -2,10 +2,14 @@
 //!
 //! - [`ffp`]: the omnidirectional Force Field Protocol (horizontal-only repulsion).
 //! - [`dffp`]: the Directional Force Field Protocol; its lobe is [`dffp::lobe`].
+//! - [`sdffp`]: our safe variant of D-FFP (not the thesis's).
+//! - [`orca`]: horizontal ORCA, the velocity-obstacle reference.
 //! - `none`: attraction only, the baseline for the time overhead.
 
 pub mod dffp;
 pub mod ffp;
+pub mod orca;
+pub mod sdffp;
 
 use crate::error::{Error, Result};
 use crate::params::Params;
@@ -25,41 +29,107 @@ pub enum Protocol {
     Ffp,
     /// The Directional Force Field Protocol.
     Dffp,
+    /// SD-FFP, our safe variant of D-FFP (see [`sdffp`]).
+    Sdffp,
+    /// Horizontal ORCA, the velocity-obstacle reference (see [`orca`]).
+    Orca,
 }
 
 impl Protocol {
-    /// All three, in the order the tables print them.
-    pub const ALL: [Protocol; 3] = [Protocol::None, Protocol::Ffp, Protocol::Dffp];
+    /// Every protocol, in the order the tables print them.
+    pub const ALL: [Protocol; 5] = [
+        Protocol::None,
+        Protocol::Ffp,
+        Protocol::Dffp,
+        Protocol::Sdffp,
+        Protocol::Orca,
+    ];
 
-    /// The name used on the command line and in JSON: `none`, `ffp`, `dffp`.
+    /// The thesis's three, as table 5.1 prints them.
+    pub const THESIS: [Protocol; 3] = [Protocol::None, Protocol::Ffp, Protocol::Dffp];
+
+    /// The name used on the command line and in JSON: `none`, `ffp`, `dffp`, `sdffp`, `orca`.
     pub fn name(self) -> &'static str {
         match self {
             Protocol::None => "none",
             Protocol::Ffp => "ffp",
             Protocol::Dffp => "dffp",
+            Protocol::Sdffp => "sdffp",
+            Protocol::Orca => "orca",
         }
     }
 
-    /// Parses `none`, `ffp` or `dffp` (any case; `d-ffp` too).
+    /// Parses a protocol name (any case; `d-ffp` and `sd-ffp` too).
     pub fn parse(s: &str) -> Result<Protocol> {
         match s.to_ascii_lowercase().as_str() {
             "none" => Ok(Protocol::None),
             "ffp" => Ok(Protocol::Ffp),
             "dffp" | "d-ffp" => Ok(Protocol::Dffp),
+            "sdffp" | "sd-ffp" => Ok(Protocol::Sdffp),
+            "orca" => Ok(Protocol::Orca),
             _ => Err(Error::field(
                 "protocol",
-                format!("unknown protocol \"{s}\" (expected none, ffp or dffp)"),
+                format!(
+                    "unknown protocol \"{s}\" (expected none, ffp, dffp, sdffp or orca)"
+                ),
             )),
         }
     }
 
-    /// Distance beyond which an obstacle contributes exactly nothing, m (fr_dist + alpha).
+    /// Parses a comma-separated list (`ffp,dffp,orca`), each name once.
+    pub fn parse_list(s: &str) -> Result<Vec<Protocol>> {
+        let mut out: Vec<Protocol> = Vec::new();
+        for name in s.split(',').map(str::trim).filter(|n| !n.is_empty()) {
+            let p = Protocol::parse(name).map_err(|e| e.context("protocols"))?;
+            if out.contains(&p) {
+                return Err(Error::field(
+                    "protocols",
+                    format!("\"{name}\" is listed twice"),
+                ));
+            }
+            out.push(p);
+        }
+        if out.is_empty() {
+            return Err(Error::field("protocols", "needs at least one protocol"));
+        }
+        Ok(out)
+    }
+
+    /// Distance beyond which an obstacle contributes exactly nothing, m (fr_dist + alpha for
+    /// the fields; what can be reached within the time horizon for ORCA).
     pub fn cutoff(self, p: &Params) -> f64 {
         match self {
             Protocol::None => 0.0,
             Protocol::Ffp => p.ffp.fr_dist + p.ffp.alpha,
             Protocol::Dffp => p.dffp.fr_dist + p.dffp.alpha,
+            Protocol::Sdffp => sdffp::reach(p),
+            Protocol::Orca => orca::reach(p),
         }
+    }
+
+    /// Whether the protocol uses velocities (its own and the obstacles' estimated from
+    /// their beacons), so that the run loop estimates them only when they are used.
+    pub fn uses_motion(self) -> bool {
+        matches!(self, Protocol::Sdffp | Protocol::Orca)
+    }
+}
+
+/// What a drone knows of motion, beyond positions and headings: its own velocity (its flight
+/// controller's) and each obstacle's, estimated from its beacons (`sim::tracks`). Only
+/// [`Protocol::uses_motion`] protocols read it.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct Motion<'a> {
+    /// The deciding drone's velocity, m/s.
+    pub own_vel: DVec3,
+    /// Each obstacle's estimated velocity, m/s, in the order of the obstacles; shorter (or
+    /// empty) when unknown, and a missing one counts as hovering.
+    pub obstacle_vel: &'a [DVec3],
+}
+
+impl Motion<'_> {
+    /// Obstacle `k`'s velocity, or zero when it is not known.
+    pub fn of(&self, k: usize) -> DVec3 {
+        self.obstacle_vel.get(k).copied().unwrap_or(DVec3::ZERO)
     }
 }
 
@@ -181,7 +251,8 @@ pub fn yaw_command(command: DVec3, current: f64) -> f64 {
     }
 }
 
-/// One control step of a cooperating drone: attraction plus the protocol's repulsion.
+/// One control step of a cooperating drone: attraction plus the protocol's repulsion, with no
+/// motion known (every obstacle hovering, the drone itself at rest); see [`control_step_with`].
 pub fn control_step(
     protocol: Protocol,
     own: &Ownship,
@@ -189,7 +260,21 @@ pub fn control_step(
     obstacles: &[Obstacle],
     p: &Params,
 ) -> Control {
+    control_step_with(protocol, own, target, obstacles, &Motion::default(), p)
+}
+
+/// One control step of a cooperating drone, with what it knows of motion (read only by SD-FFP
+/// and ORCA).
+pub fn control_step_with(
+    protocol: Protocol,
+    own: &Ownship,
+    target: DVec3,
+    obstacles: &[Obstacle],
+    motion: &Motion,
+    p: &Params,
+) -> Control {
     let mut limits = own.limits;
+    let attraction = attraction(own.pos, target, p);
     let repulsion = match protocol {
         Protocol::None => DVec3::ZERO,
         Protocol::Ffp => ffp::repulsion(own, obstacles, p),
@@ -197,8 +282,13 @@ pub fn control_step(
             limits = dffp::update_limits(own.limits, own.pos.z, target.z, &p.dffp);
             dffp::repulsion(&Ownship { limits, ..*own }, target.z, obstacles, p)
         }
+        Protocol::Sdffp => {
+            limits = dffp::update_limits(own.limits, own.pos.z, target.z, &p.dffp);
+            let own = Ownship { limits, ..*own };
+            return sdffp::control(&own, target, attraction, obstacles, motion, p);
+        }
+        Protocol::Orca => return orca::control(own, attraction, obstacles, motion, p),
     };
-    let attraction = attraction(own.pos, target, p);
     let command = clamp_speed(attraction + repulsion, p.control.max_speed);
     Control {
         attraction,
@@ -271,7 +361,7 @@ mod tests {
         }
         assert_eq!(
             Protocol::parse("magnet").unwrap_err().message(),
-            "protocol: unknown protocol \"magnet\" (expected none, ffp or dffp)"
+            "protocol: unknown protocol \"magnet\" (expected none, ffp, dffp, sdffp or orca)"
         );
     }
 }

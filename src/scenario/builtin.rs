@@ -16,10 +16,11 @@ pub const ARDUSIM_FILES: [(&str, &str, &str); 5] = [
     ("TO", "takeover.kml", "Takeover: one track, the second drone starts 179 m behind and ends 16 m short of the first."),
 ];
 
-/// The built-in names: CR90, SD45, OD45, HO, TO, 3D.
+/// The built-in names: CR90, SD45, OD45, HO, TO, 3D, then the hard cases ([`super::hard`]).
 pub fn builtin_names() -> Vec<&'static str> {
     let mut v: Vec<&str> = ARDUSIM_FILES.iter().map(|f| f.0).collect();
     v.push("3D");
+    v.extend(super::hard::HARD_NAMES);
     v
 }
 
@@ -27,6 +28,9 @@ pub fn builtin_names() -> Vec<&'static str> {
 pub fn builtin(name: &str) -> Option<Scenario> {
     if name.eq_ignore_ascii_case("3D") {
         return Some(three_d());
+    }
+    if let Some(h) = super::hard::hard(name) {
+        return Some(h);
     }
     let (n, file, desc) = ARDUSIM_FILES
         .iter()

@@ -2,6 +2,7 @@
 //! (imported from ArduSim's KML files), the thesis's 3-D test, and seeded random missions.
 
 pub mod builtin;
+pub mod hard;
 pub mod kml;
 pub mod kml_reader;
 pub mod random;

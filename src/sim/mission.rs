@@ -179,7 +179,8 @@ impl Drone {
 
     /// One physics step of the airframe; a held drone stays where the user put it, a landed one
     /// stays on the ground.
-    pub(crate) fn fly(&mut self, p: &DroneParams) {
+    /// `lag`: the ArduSim-like model's velocity lag ([`super::ardusim::lag_factor`]), if on.
+    pub(crate) fn fly(&mut self, p: &DroneParams, lag: Option<f64>) {
         if let Some(at) = self.held {
             self.craft.pos = at;
             self.craft.vel = DVec3::ZERO;
@@ -188,7 +189,11 @@ impl Drone {
         if self.status == Status::Landed {
             return;
         }
-        let moved = self.craft.step(self.control.command, self.control.yaw, p);
+        let command = match lag {
+            Some(k) => super::ardusim::lagged(self.control.command, self.craft.vel, k),
+            None => self.control.command,
+        };
+        let moved = self.craft.step(command, self.control.yaw, p);
         if self.status == Status::Flying {
             self.path_length += moved;
         }

@@ -7,25 +7,31 @@
 //!
 //! One home per job: [`mission`] (the per-drone state machine), `neighbours` (which beacons a
 //! drone looks at), [`drag`] (the lab's hold and release), [`frame`] (the flat per-frame state
-//! the browser reads), [`report`] (the figures of a run).
+//! the browser reads), [`report`] (the figures of a run); [`ardusim`] (the optional
+//! ArduSim-like model) and `tracks` (velocities from beacons) serve the additions of issue 10.
 
+pub mod ardusim;
 pub mod drag;
+mod field;
 pub mod frame;
 pub mod mission;
 pub(crate) mod neighbours;
 pub mod report;
+pub(crate) mod tracks;
 
 use crate::comms::Channel;
 use crate::error::{Error, Result};
-use crate::metrics::Separation;
+use crate::metrics::{Conflicts, Los, Separation};
 use crate::params::Params;
-use crate::protocol::{control_step, Obstacle, Ownship, Protocol};
+use crate::protocol::{control_step_with, Motion, Obstacle, Ownship, Protocol};
 use crate::scenario::Scenario;
 use mission::phase;
 use neighbours::BeaconIndex;
 
 pub use mission::{Drone, Status};
-pub use report::{baseline_time, round6, run, run_with_baseline, DroneReport, RunReport};
+pub use report::{
+    baseline, baseline_time, round6, run, run_with_baseline, Baseline, DroneReport, RunReport,
+};
 
 /// A running simulation.
 #[derive(Debug, Clone)]
@@ -42,6 +48,11 @@ pub struct World {
     /// Reused by every control step, so that stepping allocates nothing.
     obstacles: Vec<Obstacle>,
     deciding: Vec<usize>,
+    // Issue 10: the field's metrics, velocities from beacons, the ArduSim-like telemetry.
+    los: Los,
+    conflicts: Conflicts,
+    motion: Vec<glam::DVec3>,
+    telemetry: Option<ardusim::Telemetry>,
 }
 
 impl World {
@@ -73,7 +84,18 @@ impl World {
             beacons: BeaconIndex::default(),
             obstacles: Vec::new(),
             deciding: Vec::new(),
+            los: Los::new(n, params.metrics.collision_distance_m),
+            conflicts: Conflicts::new(
+                n,
+                params.metrics.collision_distance_m,
+                params.metrics.lookahead_s,
+            ),
+            motion: Vec::new(),
+            telemetry: None,
         };
+        w.telemetry = params
+            .telemetry_ticks()
+            .map(|t| ardusim::Telemetry::new(&w.drones, t));
         w.observe();
         Ok(w)
     }
@@ -118,6 +140,26 @@ impl World {
         &self.separation
     }
 
+    /// The losses of separation so far (thresholds fixed when the world was made).
+    pub fn los(&self) -> &Los {
+        &self.los
+    }
+
+    /// The predicted conflicts so far.
+    pub fn conflicts(&self) -> &Conflicts {
+        &self.conflicts
+    }
+
+    /// The position drone `i` knows it has: its telemetry's under the ArduSim-like model, else
+    /// its true one.
+    fn known_pos(&self, i: usize) -> glam::DVec3 {
+        let truth = self.drones.get(i).map(|d| d.craft.pos).unwrap_or_default();
+        self.telemetry
+            .as_ref()
+            .and_then(|t| t.pos(i))
+            .unwrap_or(truth)
+    }
+
     /// The radio channel (what each drone has heard).
     pub fn channel(&self) -> &Channel {
         &self.channel
@@ -140,6 +182,11 @@ impl World {
             d.beacon_phase = phase(i, n, bt);
         }
         self.channel.set_params(params);
+        if params.telemetry_ticks() != self.params.telemetry_ticks() {
+            self.telemetry = params
+                .telemetry_ticks()
+                .map(|t| ardusim::Telemetry::new(&self.drones, t));
+        }
         self.params = params.clone();
         Ok(())
     }
@@ -171,11 +218,18 @@ impl World {
     pub fn step(&mut self) {
         let t = self.tick;
         let (ct, bt) = (self.params.control_ticks(), self.params.beacon_ticks());
+        if let Some(tel) = &mut self.telemetry {
+            tel.sample(&self.drones, t);
+        }
         for (i, d) in self.drones.iter().enumerate() {
             if Drone::due(d.beacon_phase, t, bt) {
                 let landed = d.status == Status::Landed;
-                self.channel
-                    .send(i, t, d.craft.pos, d.craft.heading, landed);
+                let pos = self
+                    .telemetry
+                    .as_ref()
+                    .and_then(|tel| tel.pos(i))
+                    .unwrap_or(d.craft.pos);
+                self.channel.send(i, t, pos, d.craft.heading, landed);
             }
         }
         self.deciding.clear();
@@ -196,8 +250,9 @@ impl World {
                 self.control(i);
             }
         }
+        let lag = ardusim::lag_factor(&self.params);
         for d in &mut self.drones {
-            d.fly(&self.params.drone);
+            d.fly(&self.params.drone, lag);
         }
         self.tick += 1;
         self.observe();
@@ -206,14 +261,16 @@ impl World {
     /// One control step of drone `i`: its mission, then the protocol's command from what it has
     /// heard.
     fn control(&mut self, i: usize) {
+        let known = self.known_pos(i);
         let (Some(spec), Some(d)) = (self.scenario.drones.get(i), self.drones.get_mut(i)) else {
             return;
         };
         let Some(target) = d.advance_mission(spec, self.tick, &self.params) else {
             return;
         };
+        let own_vel = d.craft.vel;
         let own = Ownship {
-            pos: d.craft.pos,
+            pos: known,
             heading: d.craft.heading,
             index: i,
             limits: d.limits,
@@ -236,7 +293,35 @@ impl World {
                 &mut self.obstacles,
             );
         }
-        let c = control_step(protocol, &own, target, &self.obstacles, &self.params);
+        self.motion.clear();
+        if protocol.uses_motion() {
+            let window = match protocol {
+                Protocol::Orca => self.params.orca.velocity_window_s,
+                _ => self.params.sdffp.velocity_window_s,
+            };
+            let dt = self.params.drone.physics_dt_s;
+            tracks::estimate(
+                i,
+                &self.obstacles,
+                &mut self.channel,
+                self.tick,
+                (window / dt).round() as u64,
+                dt,
+                &mut self.motion,
+            );
+        }
+        let motion = Motion {
+            own_vel,
+            obstacle_vel: &self.motion,
+        };
+        let c = control_step_with(
+            protocol,
+            &own,
+            target,
+            &self.obstacles,
+            &motion,
+            &self.params,
+        );
         if let Some(d) = self.drones.get_mut(i) {
             d.limits = c.limits;
             d.control = c;
@@ -250,6 +335,14 @@ impl World {
             .iter()
             .map(|d| (d.craft.pos, d.status.airborne()));
         self.separation.observe(snap);
+        self.los.observe(self.separation.inside(), self.tick > 0);
+        if self.tick % self.params.conflict_ticks() == 0 {
+            let snap = self
+                .drones
+                .iter()
+                .map(|d| (d.craft.pos, d.craft.vel, d.status.airborne()));
+            self.conflicts.observe(snap);
+        }
     }
 
     /// Re-indexes the positions for the frame without measuring (after a drag).

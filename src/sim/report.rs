@@ -10,9 +10,10 @@ use serde::Serialize;
 use ts_rs::TS;
 
 impl World {
-    /// The run's figures so far (final once [`World::done`]); `baseline_time_s` comes from a
-    /// separate run with protocol `none`, see [`run`].
-    pub fn report(&self, baseline_time_s: Option<f64>) -> RunReport {
+    /// The run's figures so far (final once [`World::done`]); the baseline (time and conflicts)
+    /// comes from a separate run with protocol `none`, see [`run`].
+    pub fn report(&self, baseline: Option<&Baseline>) -> RunReport {
+        let baseline_time_s = baseline.and_then(|b| b.time_s);
         let dt = self.params.drone.physics_dt_s;
         // The mission is the cooperating drones' (all of them when none cooperates).
         let any_coop = self.scenario.drones.iter().any(|d| d.avoids);
@@ -30,6 +31,7 @@ impl World {
             (Some(m), Some(b)) => Some(round6(m - b)),
             _ => None,
         };
+        let field = self.field_metrics(baseline.map(|b| b.conflicts), any_coop);
         RunReport {
             scenario: self.scenario.name.clone(),
             protocol: self.protocol.name().to_string(),
@@ -40,20 +42,45 @@ impl World {
             overhead_s,
             min_separation_m: self.separation.min().map(round6),
             possible_collisions: self.separation.collisions() as u64,
+            los_events: field.los_events,
+            los_time_s: field.los_time_s,
+            max_intrusion: field.max_intrusion,
+            conflicts: field.conflicts,
+            ipr: field.ipr,
+            dep: field.dep,
+            route_efficiency: field.route_efficiency,
+            extra_distance_m: field.extra_distance_m,
             drones: self
                 .drones
                 .iter()
                 .zip(&self.scenario.drones)
+                .zip(field.drones)
                 .enumerate()
-                .map(|(i, (d, spec))| DroneReport {
+                .map(|(i, ((d, spec), f))| DroneReport {
                     id: spec.id.clone(),
                     time_s: d.finished_tick.map(|t| round6(t as f64 * dt)),
                     path_length_m: round6(d.path_length),
                     min_separation_m: self.separation.of(i).map(round6),
+                    los_events: f.los_events,
+                    los_time_s: f.los_time_s,
+                    max_intrusion: f.max_intrusion,
+                    conflicts: f.conflicts,
+                    route_efficiency: f.route_efficiency,
+                    extra_distance_m: f.extra_distance_m,
                 })
                 .collect(),
         }
     }
+}
+
+/// What the no-avoidance run of a scenario gives the others: its mission time (for the
+/// overhead) and its conflicts (for the domino effect parameter).
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, TS)]
+pub struct Baseline {
+    /// Mission time with protocol `none`, s; null if even that does not complete.
+    pub time_s: Option<f64>,
+    /// Conflict events with protocol `none`.
+    pub conflicts: u64,
 }
 
 /// Rounds to 1e-6, so that reports print as 45.66 and not 45.660000000000004 (and JSON
@@ -83,6 +110,24 @@ pub struct RunReport {
     pub min_separation_m: Option<f64>,
     /// Distinct pairs of airborne drones that came closer than 10 m.
     pub possible_collisions: u64,
+    /// Times a pair entered the collision distance (a loss of separation, LoS).
+    pub los_events: u64,
+    /// Pair-seconds inside the collision distance, s.
+    pub los_time_s: f64,
+    /// (R - d_min) / R over the LoS, 0 when there was none.
+    pub max_intrusion: f64,
+    /// Times a pair entered conflict: predicted, by straight lines, to come inside R within
+    /// `metrics.lookahead_s`.
+    pub conflicts: u64,
+    /// Intrusion prevention rate, (conflicts - los_events) / conflicts; null with no conflict.
+    pub ipr: Option<f64>,
+    /// Domino effect parameter, conflicts / conflicts of the `none` run - 1; null when that
+    /// run had none (or is not known).
+    pub dep: Option<f64>,
+    /// Mean over the mission's drones that finished of planned / flown path length.
+    pub route_efficiency: Option<f64>,
+    /// Sum over those drones of flown - planned path length, m.
+    pub extra_distance_m: Option<f64>,
     /// Per drone, in scenario order.
     pub drones: Vec<DroneReport>,
 }
@@ -98,6 +143,18 @@ pub struct DroneReport {
     pub path_length_m: f64,
     /// Its smallest distance to another airborne drone, m.
     pub min_separation_m: Option<f64>,
+    /// LoS entries of the pairs it is in.
+    pub los_events: u64,
+    /// Seconds in LoS, summed over the pairs it is in, s.
+    pub los_time_s: f64,
+    /// Its deepest intrusion, (R - d_min) / R, 0 when none.
+    pub max_intrusion: f64,
+    /// Conflict entries of the pairs it is in.
+    pub conflicts: u64,
+    /// Planned / flown path length; null if it did not finish.
+    pub route_efficiency: Option<f64>,
+    /// Flown - planned path length, m; null if it did not finish.
+    pub extra_distance_m: Option<f64>,
 }
 
 /// Flies `scenario` to the end under `protocol` and returns the report, the baseline included
@@ -108,15 +165,24 @@ pub fn run(
     params: &Params,
     seed: u64,
 ) -> Result<RunReport> {
-    let baseline = baseline_time(scenario, params, seed)?;
-    run_with_baseline(scenario, protocol, params, seed, baseline)
+    let base = baseline(scenario, params, seed)?;
+    run_with_baseline(scenario, protocol, params, seed, &base)
+}
+
+/// The no-avoidance run of `scenario`: its mission time and conflicts.
+pub fn baseline(scenario: &Scenario, params: &Params, seed: u64) -> Result<Baseline> {
+    let mut w = World::new(scenario, Protocol::None, params, seed)?;
+    w.run_to_end();
+    let r = w.report(None);
+    Ok(Baseline {
+        time_s: r.mission_time_s,
+        conflicts: r.conflicts,
+    })
 }
 
 /// The no-avoidance mission time of `scenario`, s (None if even that does not complete).
 pub fn baseline_time(scenario: &Scenario, params: &Params, seed: u64) -> Result<Option<f64>> {
-    let mut w = World::new(scenario, Protocol::None, params, seed)?;
-    w.run_to_end();
-    Ok(w.report(None).mission_time_s)
+    Ok(baseline(scenario, params, seed)?.time_s)
 }
 
 /// As [`run`], with the baseline already known.
@@ -125,9 +191,9 @@ pub fn run_with_baseline(
     protocol: Protocol,
     params: &Params,
     seed: u64,
-    baseline: Option<f64>,
+    baseline: &Baseline,
 ) -> Result<RunReport> {
     let mut w = World::new(scenario, protocol, params, seed)?;
     w.run_to_end();
-    Ok(w.report(baseline))
+    Ok(w.report(Some(baseline)))
 }

@@ -1,0 +1,395 @@
+//! Beyond the thesis (`dffp compare`): every protocol on the canonical conflicts, the hard cases
+//! and random missions, over many seeds, with the thesis's figures and the field's. Native only
+//! (threads); each run is the same as `dffp run` gives for that scenario, protocol and seed.
+//!
+//! Stalls are counted here, not in the core: a flying drone stalls when its distance to its
+//! current waypoint has not shrunk by a metre for [`STALL_S`] (issue 9's definition, checked
+//! once a simulated second). `unfinished` counts the drones that never reached their last
+//! waypoint within the time limit.
+
+use super::text::opt;
+use super::CANONICAL;
+use crate::error::{Error, Result};
+use crate::params::Params;
+use crate::protocol::Protocol;
+use crate::scenario::{builtin, hard::HARD_NAMES, random, Scenario};
+use crate::sim::{baseline, round6, Baseline, RunReport, Status, World};
+use serde::Serialize;
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::Mutex;
+
+/// A flying drone that has not come a metre closer to its waypoint for this long has stalled, s.
+pub const STALL_S: f64 = 30.0;
+
+/// One case of the comparison: a built-in scenario, or random missions of N drones (drawn
+/// from each seed).
+#[derive(Debug, Clone, PartialEq, Eq, Serialize)]
+pub enum Case {
+    /// A built-in scenario by name.
+    Builtin(String),
+    /// A random mission of this many drones, one per seed.
+    Random(usize),
+}
+
+impl Case {
+    /// The name printed: the scenario's, or `random10`.
+    pub fn label(&self) -> String {
+        match self {
+            Case::Builtin(n) => n.clone(),
+            Case::Random(n) => format!("random{n}"),
+        }
+    }
+
+    fn scenario(&self, seed: u64) -> Result<Scenario> {
+        match self {
+            Case::Builtin(n) => builtin(n)
+                .ok_or_else(|| Error::field("scenarios", format!("no built-in \"{n}\""))),
+            Case::Random(n) => random::generate(*n, seed),
+        }
+    }
+}
+
+/// The default cases: the five canonical conflicts, the hard cases, random 10, 25 and 50.
+pub fn default_cases() -> Vec<Case> {
+    let mut v: Vec<Case> = CANONICAL.iter().map(|n| Case::Builtin((*n).into())).collect();
+    v.extend(HARD_NAMES.iter().map(|n| Case::Builtin((*n).into())));
+    v.extend([10, 25, 50].map(Case::Random));
+    v
+}
+
+/// Parses a comma-separated case list: built-in names, `thesis` (the five), `hard` (the hard
+/// cases), `randomN` (N drones).
+pub fn parse_cases(list: &str) -> Result<Vec<Case>> {
+    let mut out = Vec::new();
+    for item in list.split(',').map(str::trim).filter(|s| !s.is_empty()) {
+        let low = item.to_ascii_lowercase();
+        if low == "thesis" {
+            out.extend(CANONICAL.iter().map(|n| Case::Builtin((*n).into())));
+        } else if low == "hard" {
+            out.extend(HARD_NAMES.iter().map(|n| Case::Builtin((*n).into())));
+        } else if let Some(n) = low.strip_prefix("random") {
+            let n: usize = n.parse().map_err(|_| {
+                Error::field(
+                    "scenarios",
+                    format!("\"{item}\": random needs a drone count, e.g. random25"),
+                )
+            })?;
+            random::generate(n, 1).map_err(|e| e.context("scenarios"))?;
+            out.push(Case::Random(n));
+        } else {
+            let s = builtin(item).ok_or_else(|| {
+                Error::field(
+                    "scenarios",
+                    format!("unknown scenario \"{item}\" (a built-in, thesis, hard or randomN)"),
+                )
+            })?;
+            out.push(Case::Builtin(s.name));
+        }
+    }
+    if out.is_empty() {
+        return Err(Error::field("scenarios", "needs at least one scenario"));
+    }
+    Ok(out)
+}
+
+/// One run with what the core's report does not hold: the drones that stalled.
+#[derive(Debug, Clone, Serialize)]
+pub struct Outcome {
+    /// The run's report, as `dffp run --json`.
+    pub report: RunReport,
+    /// Drones that stalled at least once ([`STALL_S`]).
+    pub stalled: u64,
+    /// Drones that never reached their last waypoint.
+    pub unfinished: u64,
+}
+
+/// Flies one run to its end, watching for stalls.
+pub fn fly(
+    scenario: &Scenario,
+    protocol: Protocol,
+    params: &Params,
+    seed: u64,
+    base: &Baseline,
+) -> Result<Outcome> {
+    let mut w = World::new(scenario, protocol, params, seed)?;
+    let n = scenario.drones.len();
+    let (mut best, mut since, mut wp) = (vec![f64::INFINITY; n], vec![0.0; n], vec![0usize; n]);
+    let mut stalled = vec![false; n];
+    let every = (1.0 / params.drone.physics_dt_s).round().max(1.0) as u64;
+    while !w.done() {
+        w.step();
+        if w.tick() % every != 0 {
+            continue;
+        }
+        let t = w.time_s();
+        for (i, (d, spec)) in w.drones().iter().zip(&scenario.drones).enumerate() {
+            let (Some(b), Some(s), Some(k), Some(st)) = (
+                best.get_mut(i),
+                since.get_mut(i),
+                wp.get_mut(i),
+                stalled.get_mut(i),
+            ) else {
+                continue;
+            };
+            let target = spec.route.get(d.waypoint).copied().unwrap_or_default();
+            let dist = d.craft.pos.distance(glam::DVec3::from_array(target));
+            if d.status != Status::Flying || d.waypoint != *k {
+                (*b, *s, *k) = (dist, t, d.waypoint);
+            } else if dist < *b - 1.0 {
+                (*b, *s) = (dist, t);
+            } else if t - *s >= STALL_S {
+                *st = true;
+            }
+        }
+    }
+    let report = w.report(Some(base));
+    let unfinished = report.drones.iter().filter(|d| d.time_s.is_none()).count() as u64;
+    Ok(Outcome {
+        report,
+        stalled: stalled.iter().filter(|&&s| s).count() as u64,
+        unfinished,
+    })
+}
+
+/// One case under one protocol over every seed: means and worst cases.
+#[derive(Debug, Clone, Serialize)]
+pub struct Cell {
+    /// The case's label (`CR90`, `random25`).
+    pub case: String,
+    /// The protocol.
+    pub protocol: String,
+    /// Runs (seeds).
+    pub runs: usize,
+    /// Runs in which every mission drone finished.
+    pub completed: usize,
+    /// Mean time overhead over the completed runs, s.
+    pub overhead_mean_s: Option<f64>,
+    /// Largest time overhead of a completed run, s.
+    pub overhead_worst_s: Option<f64>,
+    /// Mean of the runs' minimum separations, m.
+    pub min_separation_mean_m: Option<f64>,
+    /// Smallest minimum separation of any run, m.
+    pub min_separation_worst_m: Option<f64>,
+    /// LoS events over all runs.
+    pub los_events: u64,
+    /// Most LoS events in one run.
+    pub los_events_worst: u64,
+    /// Runs with at least one LoS.
+    pub runs_with_los: usize,
+    /// Largest intrusion (R - d) / R of any run.
+    pub max_intrusion: f64,
+    /// Mean conflicts per run.
+    pub conflicts_mean: f64,
+    /// Mean intrusion prevention rate over the runs that had conflicts.
+    pub ipr_mean: Option<f64>,
+    /// Mean domino effect parameter over the runs where it is defined.
+    pub dep_mean: Option<f64>,
+    /// Mean route efficiency over the runs.
+    pub route_efficiency_mean: Option<f64>,
+    /// Drones that stalled, over all runs.
+    pub stalled_drones: u64,
+    /// Drones that never finished, over all runs.
+    pub unfinished_drones: u64,
+}
+
+fn mean(v: &[f64]) -> Option<f64> {
+    (!v.is_empty()).then(|| round6(v.iter().sum::<f64>() / v.len() as f64))
+}
+
+impl Cell {
+    fn of(case: &str, protocol: Protocol, outcomes: &[&Outcome]) -> Cell {
+        let reps: Vec<&RunReport> = outcomes.iter().map(|o| &o.report).collect();
+        let over: Vec<f64> = reps.iter().filter_map(|r| r.overhead_s).collect();
+        let mins: Vec<f64> = reps.iter().filter_map(|r| r.min_separation_m).collect();
+        let ipr: Vec<f64> = reps.iter().filter_map(|r| r.ipr).collect();
+        let dep: Vec<f64> = reps.iter().filter_map(|r| r.dep).collect();
+        let eff: Vec<f64> = reps.iter().filter_map(|r| r.route_efficiency).collect();
+        Cell {
+            case: case.to_string(),
+            protocol: protocol.name().to_string(),
+            runs: reps.len(),
+            completed: reps.iter().filter(|r| r.completed).count(),
+            overhead_mean_s: mean(&over),
+            overhead_worst_s: over.iter().copied().reduce(f64::max),
+            min_separation_mean_m: mean(&mins),
+            min_separation_worst_m: mins.iter().copied().reduce(f64::min),
+            los_events: reps.iter().map(|r| r.los_events).sum(),
+            los_events_worst: reps.iter().map(|r| r.los_events).max().unwrap_or(0),
+            runs_with_los: reps.iter().filter(|r| r.los_events > 0).count(),
+            max_intrusion: reps.iter().map(|r| r.max_intrusion).fold(0.0, f64::max),
+            conflicts_mean: mean(&reps.iter().map(|r| r.conflicts as f64).collect::<Vec<_>>())
+                .unwrap_or(0.0),
+            ipr_mean: mean(&ipr),
+            dep_mean: mean(&dep),
+            route_efficiency_mean: mean(&eff),
+            stalled_drones: outcomes.iter().map(|o| o.stalled).sum(),
+            unfinished_drones: outcomes.iter().map(|o| o.unfinished).sum(),
+        }
+    }
+}
+
+/// The whole comparison, as `dffp compare --json` prints it.
+#[derive(Debug, Clone, Serialize)]
+pub struct Comparison {
+    /// The seeds flown.
+    pub seeds: Vec<u64>,
+    /// The protocols, in column order.
+    pub protocols: Vec<String>,
+    /// One cell per case and protocol, case by case.
+    pub cells: Vec<Cell>,
+    /// Runs flown, the `none` baselines included.
+    pub runs: usize,
+    /// Wall time, s.
+    pub wall_time_s: f64,
+}
+
+/// Flies every case under every protocol for every seed on `threads` threads.
+pub fn compare(
+    cases: &[Case],
+    protocols: &[Protocol],
+    params: &Params,
+    seeds: &[u64],
+    threads: usize,
+) -> Result<Comparison> {
+    let t0 = std::time::Instant::now();
+    let jobs: Vec<(usize, u64)> = (0..cases.len())
+        .flat_map(|c| seeds.iter().map(move |&s| (c, s)))
+        .collect();
+    let next = AtomicUsize::new(0);
+    let results: Mutex<Vec<Option<Result<Vec<Outcome>>>>> =
+        Mutex::new((0..jobs.len()).map(|_| None).collect());
+    let work = || loop {
+        let k = next.fetch_add(1, Ordering::Relaxed);
+        let Some(&(c, seed)) = jobs.get(k) else { break };
+        let one = || -> Result<Vec<Outcome>> {
+            let case = cases.get(c).ok_or_else(|| Error::new("no such case"))?;
+            let s = case.scenario(seed)?;
+            let base = baseline(&s, params, seed)?;
+            protocols
+                .iter()
+                .map(|&p| fly(&s, p, params, seed, &base))
+                .collect()
+        };
+        let r = one();
+        if let Ok(mut all) = results.lock() {
+            if let Some(slot) = all.get_mut(k) {
+                *slot = Some(r);
+            }
+        }
+    };
+    let threads = threads.clamp(1, jobs.len().max(1));
+    std::thread::scope(|s| {
+        for _ in 1..threads {
+            s.spawn(work);
+        }
+        work();
+    });
+    let results = results
+        .into_inner()
+        .map_err(|_| Error::new("a comparison thread failed"))?;
+    let mut flown: Vec<Vec<Outcome>> = Vec::with_capacity(jobs.len());
+    for r in results {
+        flown.push(r.ok_or_else(|| Error::new("a comparison run is missing"))??);
+    }
+    let mut cells = Vec::new();
+    for (c, case) in cases.iter().enumerate() {
+        for (k, &p) in protocols.iter().enumerate() {
+            let outs: Vec<&Outcome> = jobs
+                .iter()
+                .zip(&flown)
+                .filter(|((jc, _), _)| *jc == c)
+                .filter_map(|(_, o)| o.get(k))
+                .collect();
+            cells.push(Cell::of(&case.label(), p, &outs));
+        }
+    }
+    Ok(Comparison {
+        seeds: seeds.to_vec(),
+        protocols: protocols.iter().map(|p| p.name().to_string()).collect(),
+        cells,
+        runs: jobs.len() * (protocols.len() + 1),
+        wall_time_s: t0.elapsed().as_secs_f64(),
+    })
+}
+
+/// The comparison as a text table.
+pub fn text(c: &Comparison) -> String {
+    let seeds = match (c.seeds.first(), c.seeds.last()) {
+        (Some(a), Some(b)) if c.seeds.len() > 1 => format!("seeds {a}-{b}"),
+        (Some(a), _) => format!("seed {a}"),
+        _ => "no seed".into(),
+    };
+    let mut lines = vec![
+        format!(
+            "Every protocol, {seeds} ({} runs with the baselines, {:.1} s wall time). Overhead and minimum separation: mean / worst over the runs; LoS: events in all runs (runs with any); stalls and unfinished: drones, all runs.",
+            c.runs, c.wall_time_s
+        ),
+        "case      protocol  done   overhead s        min sep m        LoS       max intr  conflicts   IPR    DEP   route eff  stalls  unfinished".to_string(),
+    ];
+    let mut last = String::new();
+    for cell in &c.cells {
+        let case = if cell.case == last { String::new() } else { cell.case.clone() };
+        last = cell.case.clone();
+        lines.push(format!(
+            "{:<9} {:<8} {:>2}/{:<2} {} /{} {} /{} {:>5} ({:>2}) {:>8.3} {:>10.1} {} {} {} {:>7} {:>10}",
+            case,
+            cell.protocol,
+            cell.completed,
+            cell.runs,
+            opt(cell.overhead_mean_s, 7, 2),
+            opt(cell.overhead_worst_s, 7, 2),
+            opt(cell.min_separation_mean_m, 7, 2),
+            opt(cell.min_separation_worst_m, 7, 2),
+            cell.los_events,
+            cell.runs_with_los,
+            cell.max_intrusion,
+            cell.conflicts_mean,
+            opt(cell.ipr_mean, 6, 2),
+            opt(cell.dep_mean, 6, 2),
+            opt(cell.route_efficiency_mean, 10, 3),
+            cell.stalled_drones,
+            cell.unfinished_drones
+        ));
+    }
+    // The variant's criterion: mean overhead over the five canonical conflicts, per protocol.
+    let five: Vec<String> = c
+        .protocols
+        .iter()
+        .filter_map(|p| {
+            let v: Vec<f64> = c
+                .cells
+                .iter()
+                .filter(|x| &x.protocol == p && CANONICAL.contains(&x.case.as_str()))
+                .filter_map(|x| x.overhead_mean_s)
+                .collect();
+            (v.len() == CANONICAL.len()).then(|| format!("{p} {:.2} s", v.iter().sum::<f64>() / 5.0))
+        })
+        .collect();
+    if !five.is_empty() {
+        lines.push(format!(
+            "Mean overhead over CR90, SD45, OD45, HO, TO: {}.",
+            five.join(", ")
+        ));
+    }
+    lines.join("\n")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn cases_parse() {
+        let c = parse_cases("thesis, ring8,random25").unwrap();
+        assert_eq!(c.len(), 7);
+        assert_eq!(c[5], Case::Builtin("RING8".into()));
+        assert_eq!(c[6], Case::Random(25));
+        assert_eq!(parse_cases("hard").unwrap().len(), HARD_NAMES.len());
+        assert!(parse_cases("randomx")
+            .unwrap_err()
+            .message()
+            .starts_with("scenarios: \"randomx\""));
+        assert!(parse_cases("NOPE").unwrap_err().message().contains("unknown scenario"));
+        assert!(parse_cases(" , ").is_err());
+    }
+}

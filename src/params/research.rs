@@ -1,0 +1,150 @@
+//! The parameters of what this project adds beyond the thesis: the safe variant `sdffp`, the
+//! ORCA reference and the ArduSim-like model. Each section has serde defaults, so parameter
+//! files written before they existed still load.
+
+use super::{ticks_of, Params};
+use crate::error::{in_range, non_negative, positive, Result};
+use serde::{Deserialize, Serialize};
+use ts_rs::TS;
+
+/// SD-FFP, our safe variant of D-FFP (protocol `sdffp`). It flies the `dffp` section's lobe
+/// (the thesis's law and defaults) and adds what is here; see `protocol::sdffp`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, TS)]
+#[serde(default, deny_unknown_fields)]
+pub struct SdffpParams {
+    /// Radius of the omnidirectional safety core, m: inside it every obstacle pushes at full
+    /// strength (20 m/s, twice the pull) whatever the lobes. 25 m: two drones closing at 10 m/s
+    /// (one stopped, one at full speed) need 10² / (2 × 2.5) = 20 m to stop at 2.5 m/s², plus
+    /// a control period and a beacon of travel.
+    pub core_m: f64,
+    /// Beyond the core the push falls linearly to the thesis's floor over this distance, m. 15 m.
+    pub core_falloff_m: f64,
+    /// Share of each obstacle's push turned sideways, to the right of the line to it, in [0, 2].
+    /// 0.5: the rotation that breaks the head-on deadlock (both keep right, as at sea).
+    pub swirl: f64,
+    /// How far ahead the predicted-conflict term looks, s. 10 s: the time a drone at 10 m/s
+    /// needs to move 20 m sideways and back within its 2.5 m/s² limit, with margin.
+    pub horizon_s: f64,
+    /// Protected radius of the predicted-conflict term, m: a pair predicted to pass closer than
+    /// this within `horizon_s` is pushed apart at its closest approach. 20 m: twice the collision
+    /// distance, for the 0.5 m beacon noise and the velocity estimate's error.
+    pub protected_m: f64,
+    /// The window over which each obstacle's velocity is estimated from its beacons, s (the
+    /// difference of the beacon held now and the one held this long ago). 1 s: five beacons,
+    /// so the 0.5 m noise gives about 0.7 m/s of error.
+    pub velocity_window_s: f64,
+}
+
+impl Default for SdffpParams {
+    fn default() -> Self {
+        SdffpParams {
+            core_m: 25.0,
+            core_falloff_m: 15.0,
+            swirl: 0.5,
+            horizon_s: 10.0,
+            protected_m: 20.0,
+            velocity_window_s: 1.0,
+        }
+    }
+}
+
+/// ORCA, the velocity-obstacle reference (protocol `orca`): horizontal ORCA (van den Berg et
+/// al. 2011, through the `dodgy_2d` crate) on the same beacons and airframe.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, TS)]
+#[serde(default, deny_unknown_fields)]
+pub struct OrcaParams {
+    /// How far ahead a velocity must stay collision-free, s. 5 s: long enough that two drones
+    /// closing at 20 m/s start to give way 100 m apart, short enough not to react to traffic
+    /// that will have moved on.
+    pub time_horizon_s: f64,
+    /// Each drone's radius, m; two drones keep 2 × radius apart. 7.5 m: the 10 m collision
+    /// distance plus 5 m for what ORCA does not model (2.5 m/s² of acceleration, 0.2 s of
+    /// control period, 0.5 m of beacon noise).
+    pub radius_m: f64,
+    /// The window of the beacon velocity estimate, s, as `sdffp.velocity_window_s`. 1 s.
+    pub velocity_window_s: f64,
+}
+
+impl Default for OrcaParams {
+    fn default() -> Self {
+        OrcaParams {
+            time_horizon_s: 5.0,
+            radius_m: 7.5,
+            velocity_window_s: 1.0,
+        }
+    }
+}
+
+/// The ArduSim-like model, to test what explains FFP's gap to ArduSim's table 5.1. Off by
+/// default; each part can be switched off alone by setting it to 0.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, TS)]
+#[serde(default, deny_unknown_fields)]
+pub struct ArduSimParams {
+    /// Whether the model below is on. false: the documented model.
+    pub enabled: bool,
+    /// Time constant of the velocity response, s: the airframe's acceleration is
+    /// (command - velocity) / tau, still capped at `drone.accel_h`. 0.5 s = 1 / PSC_VELXY_P
+    /// (ArduCopter's velocity-loop gain, 2.0 per second). 0: no lag.
+    pub velocity_tau_s: f64,
+    /// Beaconed coordinates are truncated to multiples of this, m. 1 m: ArduSim's magnetics
+    /// protocol reads a beacon's x, y, z with `getInt` (Message.processLocation). 0: exact.
+    pub beacon_quantum_m: f64,
+    /// A drone knows its own position (to beacon it and to compute its field) only as often
+    /// as this, s, rounded to the physics step. 0.25 s: ArduSim sets SR0_POSITION to 4 Hz
+    /// (GPSEnableThread). 0: always.
+    pub telemetry_period_s: f64,
+}
+
+impl Default for ArduSimParams {
+    fn default() -> Self {
+        ArduSimParams {
+            enabled: false,
+            velocity_tau_s: 0.5,
+            beacon_quantum_m: 1.0,
+            telemetry_period_s: 0.25,
+        }
+    }
+}
+
+impl Params {
+    /// Checks the sections of `research.rs`.
+    pub(super) fn validate_research(&self) -> Result<()> {
+        let s = &self.sdffp;
+        non_negative("sdffp.core_m", s.core_m)?;
+        non_negative("sdffp.core_falloff_m", s.core_falloff_m)?;
+        in_range("sdffp.swirl", s.swirl, 0.0, 2.0)?;
+        non_negative("sdffp.horizon_s", s.horizon_s)?;
+        non_negative("sdffp.protected_m", s.protected_m)?;
+        in_range("sdffp.velocity_window_s", s.velocity_window_s, 0.0, 5.0)?;
+        let o = &self.orca;
+        positive("orca.time_horizon_s", o.time_horizon_s)?;
+        positive("orca.radius_m", o.radius_m)?;
+        in_range("orca.velocity_window_s", o.velocity_window_s, 0.0, 5.0)?;
+        let a = &self.ardusim;
+        in_range("ardusim.velocity_tau_s", a.velocity_tau_s, 0.0, 10.0)?;
+        in_range("ardusim.beacon_quantum_m", a.beacon_quantum_m, 0.0, 100.0)?;
+        in_range("ardusim.telemetry_period_s", a.telemetry_period_s, 0.0, 10.0)?;
+        Ok(())
+    }
+
+    /// Physics steps per telemetry sample of the ArduSim-like model (the period rounded to the
+    /// step, at least one: 0.25 s is 13 steps of 0.02 s), or `None` when it is off (the drone
+    /// knows its position at every step).
+    pub fn telemetry_ticks(&self) -> Option<u64> {
+        let a = &self.ardusim;
+        if !a.enabled || a.telemetry_period_s <= 0.0 {
+            return None;
+        }
+        Some((a.telemetry_period_s / self.drone.physics_dt_s).round().max(1.0) as u64)
+    }
+
+    /// Physics steps between two conflict detections (validated: at least 1).
+    pub fn conflict_ticks(&self) -> u64 {
+        ticks_of(
+            "",
+            self.metrics.conflict_interval_s,
+            self.drone.physics_dt_s,
+        )
+        .unwrap_or(1)
+    }
+}

@@ -1,0 +1,163 @@
+//! SD-FFP, our safe variant of D-FFP (not the thesis's protocol). It keeps D-FFP's field (the
+//! lobe, the floor, gamma, the virtual limits, every parameter of the `dffp` section) and adds
+//! three cures, one for each way D-FFP loses its separation in this model:
+//!
+//! 1. **The lobe stays on the track.** D-FFP yaws along its command; when the push reverses the
+//!    command the drone turns round and its lobe leaves the other drone (head-on). SD-FFP yaws
+//!    along its attraction, the way to its waypoint, so its lobe keeps looking where it goes.
+//! 2. **A safety core and a swirl.** Inside `core_m` every obstacle pushes at full strength,
+//!    whatever the lobes (D-FFP's 4 m/s floor is weaker than its 10 m/s pull), and part of every
+//!    push is turned to the right of the line to the obstacle, so that two drones in each
+//!    other's way circle round each other instead of meeting head-on in a local minimum.
+//! 3. **Predicted conflicts.** For a pair whose straight-line motion (own velocity, the other's
+//!    estimated from its beacons) passes closer than `protected_m` within `horizon_s`, the drone
+//!    adds the velocity change that moves the closest approach out to `protected_m` in the time
+//!    left (the Modified Voltage Potential resolution, Eby 1994, as in BlueSky).
+//!
+//! Every term is a sum over obstacles of a vector from what the drone hears: still a field.
+
+use super::dffp::{self, z_reduction};
+use super::{clamp_speed, escape_direction, unit_or, yaw_command, Control, Motion, Obstacle, Ownship};
+use crate::params::Params;
+use glam::DVec3;
+
+/// How far an obstacle can matter, m: the D-FFP field, the core, or a conflict predicted
+/// within the horizon at twice the top speed.
+pub fn reach(p: &Params) -> f64 {
+    let s = &p.sdffp;
+    let field = p.dffp.fr_dist + p.dffp.alpha;
+    let core = s.core_m + s.core_falloff_m;
+    let predicted = s.protected_m + 2.0 * p.control.max_speed * s.horizon_s;
+    field.max(core).max(predicted)
+}
+
+/// The safety core's strength at distance `d`: 1 inside `core_m`, falling linearly to 0 at
+/// `core_m + core_falloff_m`.
+pub fn core(d: f64, p: &crate::params::SdffpParams) -> f64 {
+    if d <= p.core_m {
+        1.0
+    } else if p.core_falloff_m > 0.0 {
+        (1.0 - (d - p.core_m) / p.core_falloff_m).clamp(0.0, 1.0)
+    } else {
+        0.0
+    }
+}
+
+/// The horizontal unit vector to the right of looking along `v` (compass frame: the right of
+/// north is east), or zero when `v` has no horizontal part.
+fn right_of(v: DVec3) -> DVec3 {
+    unit_or(DVec3::new(v.y, -v.x, 0.0), DVec3::ZERO)
+}
+
+/// The predicted-conflict term for one obstacle, m/s: with `rel` = self - obstacle and `w` =
+/// own velocity - obstacle velocity, the closest approach within the horizon is at t* and
+/// separation m = rel + w t*; when |m| < protected_m, the velocity change that moves it out to
+/// protected_m in t*: unit(m) (protected_m - |m|) / t*, t* no shorter than a control period.
+pub fn predicted(rel: DVec3, w: DVec3, escape: DVec3, p: &Params) -> DVec3 {
+    let s = &p.sdffp;
+    if s.protected_m <= 0.0 || s.horizon_s <= 0.0 {
+        return DVec3::ZERO;
+    }
+    let ww = w.length_squared();
+    let t = if ww > 1e-12 {
+        (-rel.dot(w) / ww).clamp(0.0, s.horizon_s)
+    } else {
+        0.0
+    };
+    let m = rel + w * t;
+    let dm = m.length();
+    if dm >= s.protected_m {
+        return DVec3::ZERO;
+    }
+    let dir = unit_or(m, escape);
+    dir * ((s.protected_m - dm) / t.max(p.control.period_s))
+}
+
+/// One SD-FFP control step.
+pub fn control(
+    own: &Ownship,
+    target: DVec3,
+    attraction: DVec3,
+    obstacles: &[Obstacle],
+    motion: &Motion,
+    p: &Params,
+) -> Control {
+    let sp = &p.sdffp;
+    let reduction = z_reduction(own.pos.z, target.z, own.limits);
+    let mut field = DVec3::ZERO;
+    let mut resolution = DVec3::ZERO;
+    for (k, o) in obstacles.iter().enumerate() {
+        let rel = own.pos - o.pos;
+        let d = rel.length();
+        let escape = escape_direction(own.heading, own.index, o.index);
+        let s = dffp::strength(own.pos, own.heading, o.pos, o.heading, &p.dffp).max(core(d, sp));
+        if s > 0.0 {
+            let mut r = unit_or(rel, escape) * s + right_of(-rel) * (sp.swirl * s);
+            if let Some(k) = reduction {
+                r.z *= k;
+            }
+            field += r;
+        }
+        resolution += predicted(rel, motion.own_vel - motion.of(k), escape, p);
+    }
+    let repulsion = field * (p.control.repulsion_gain * p.control.max_speed) + resolution;
+    let command = clamp_speed(attraction + repulsion, p.control.max_speed);
+    Control {
+        attraction,
+        repulsion,
+        command,
+        // Cure 1: the heading (and so the lobe) follows the way to the waypoint.
+        yaw: yaw_command(attraction, own.heading),
+        limits: own.limits,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::protocol::VirtualLimits;
+
+    #[test]
+    fn core_by_hand() {
+        let s = crate::params::SdffpParams::default();
+        assert_eq!(core(10.0, &s), 1.0);
+        assert_eq!(core(25.0, &s), 1.0);
+        assert!((core(32.5, &s) - 0.5).abs() < 1e-12);
+        assert_eq!(core(40.0, &s), 0.0);
+    }
+
+    #[test]
+    fn predicted_by_hand() {
+        let p = Params::default();
+        // 100 m apart head-on, closing at 20 m/s, offset 5 m sideways: t* = 5 s, miss 5 m,
+        // so the change is 15 m / 5 s = 3 m/s sideways (away from the other's track).
+        let rel = DVec3::new(-5.0, -100.0, 0.0);
+        let w = DVec3::new(0.0, 20.0, 0.0);
+        let dv = predicted(rel, w, DVec3::X, &p);
+        assert!((dv - DVec3::new(-3.0, 0.0, 0.0)).length() < 1e-12, "{dv}");
+        // Diverging: nothing.
+        assert_eq!(predicted(rel, -w, DVec3::X, &p), DVec3::ZERO);
+    }
+
+    #[test]
+    fn yaws_along_the_track_not_the_command() {
+        let p = Params::default();
+        let own = Ownship {
+            pos: DVec3::new(0.0, 0.0, 40.0),
+            heading: 0.0,
+            index: 0,
+            limits: VirtualLimits::default(),
+        };
+        let o = Obstacle {
+            pos: DVec3::new(0.0, 30.0, 40.0),
+            heading: std::f64::consts::PI,
+            index: 1,
+        };
+        let target = DVec3::new(0.0, 300.0, 40.0);
+        let a = super::super::attraction(own.pos, target, &p);
+        let c = control(&own, target, a, &[o], &Motion::default(), &p);
+        // Pushed back and to the right (east), yet still facing north.
+        assert!(c.command.y < 0.0 && c.command.x > 0.0, "{}", c.command);
+        assert_eq!(c.yaw, 0.0);
+    }
+}
