@@ -12,22 +12,28 @@ use ts_rs::TS;
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, TS)]
 #[serde(default, deny_unknown_fields)]
 pub struct SdffpParams {
-    /// Radius of the omnidirectional safety core, m: inside it every obstacle pushes at full
-    /// strength (20 m/s, twice the pull) whatever the lobes. 25 m: two drones closing at 10 m/s
-    /// (one stopped, one at full speed) need 10² / (2 × 2.5) = 20 m to stop at 2.5 m/s², plus
-    /// a control period and a beacon of travel.
+    /// Radius of the braking core for a pair that is not closing, m: inside it the obstacle
+    /// pushes at full strength (20 m/s, twice the pull) whatever the lobes. 12 m: the 10 m
+    /// collision distance and 2 m for the beacon noise.
     pub core_m: f64,
-    /// Beyond the core the push falls linearly to the thesis's floor over this distance, m. 15 m.
+    /// What the drones fly before they react, s: the core grows by closing speed times this.
+    /// 0.4 s: a control period and a beacon period.
+    pub reaction_s: f64,
+    /// Beyond the core's full-strength radius the push falls linearly to 0 over this, m. 10 m.
     pub core_falloff_m: f64,
-    /// Share of each obstacle's push turned sideways, to the right of the line to it, in [0, 2].
-    /// 0.5: the rotation that breaks the head-on deadlock (both keep right, as at sea).
+    /// A drone's core is this much wider against drones before it in the scenario (lower
+    /// sender id), m, so that of two drones held apart near their ends one gives way. 10 m.
+    pub yield_m: f64,
+    /// Share of the core's push turned sideways, to the right of the line to the obstacle, in
+    /// [0, 2]. 0.5: the rotation that breaks the head-on deadlock (both keep right, as at sea).
     pub swirl: f64,
-    /// How far ahead the predicted-conflict term looks, s. 10 s: the time a drone at 10 m/s
-    /// needs to move 20 m sideways and back within its 2.5 m/s² limit, with margin.
+    /// How far ahead conflicts are predicted, s (never past the drone's waypoint). 10 s: a
+    /// drone at 10 m/s needs about 4 s to swerve 20 m within 2.5 m/s², so there is margin.
     pub horizon_s: f64,
-    /// Protected radius of the predicted-conflict term, m: a pair predicted to pass closer than
-    /// this within `horizon_s` is pushed apart at its closest approach. 20 m: twice the collision
-    /// distance, for the 0.5 m beacon noise and the velocity estimate's error.
+    /// Protected radius of the predicted conflicts, m: a pair predicted to pass closer than this
+    /// within the horizon gets D-FFP's field (all of it below half this miss) and the velocity
+    /// change that moves its closest approach out to this. 20 m: twice the collision distance,
+    /// for the beacon noise and the velocity estimate's error.
     pub protected_m: f64,
     /// The window over which each obstacle's velocity is estimated from its beacons, s (the
     /// difference of the beacon held now and the one held this long ago). 1 s: five beacons,
@@ -38,8 +44,10 @@ pub struct SdffpParams {
 impl Default for SdffpParams {
     fn default() -> Self {
         SdffpParams {
-            core_m: 25.0,
-            core_falloff_m: 15.0,
+            core_m: 12.0,
+            reaction_s: 0.4,
+            core_falloff_m: 10.0,
+            yield_m: 10.0,
             swirl: 0.5,
             horizon_s: 10.0,
             protected_m: 20.0,
@@ -111,7 +119,9 @@ impl Params {
     pub(super) fn validate_research(&self) -> Result<()> {
         let s = &self.sdffp;
         non_negative("sdffp.core_m", s.core_m)?;
+        in_range("sdffp.reaction_s", s.reaction_s, 0.0, 10.0)?;
         non_negative("sdffp.core_falloff_m", s.core_falloff_m)?;
+        non_negative("sdffp.yield_m", s.yield_m)?;
         in_range("sdffp.swirl", s.swirl, 0.0, 2.0)?;
         non_negative("sdffp.horizon_s", s.horizon_s)?;
         non_negative("sdffp.protected_m", s.protected_m)?;

@@ -21,23 +21,32 @@ use super::{clamp_speed, escape_direction, unit_or, yaw_command, Control, Motion
 use crate::params::Params;
 use glam::DVec3;
 
-/// How far an obstacle can matter, m: the D-FFP field, the core, or a conflict predicted
-/// within the horizon at twice the top speed.
+/// How far an obstacle can matter, m: the D-FFP field, the braking core at twice the top
+/// speed, or a conflict predicted within the horizon at twice the top speed.
 pub fn reach(p: &Params) -> f64 {
     let s = &p.sdffp;
     let field = p.dffp.fr_dist + p.dffp.alpha;
-    let core = s.core_m + s.core_falloff_m;
+    let core = braking_radius(2.0 * p.control.max_speed, p) + s.yield_m + s.core_falloff_m;
     let predicted = s.protected_m + 2.0 * p.control.max_speed * s.horizon_s;
     field.max(core).max(predicted)
 }
 
-/// The safety core's strength at distance `d`: 1 inside `core_m`, falling linearly to 0 at
-/// `core_m + core_falloff_m`.
-pub fn core(d: f64, p: &crate::params::SdffpParams) -> f64 {
-    if d <= p.core_m {
+/// The braking core's full-strength radius for a pair closing at `closing` m/s (radial,
+/// positive when closing): `core_m` plus the distance both drones need to cancel that closing
+/// speed braking at `drone.accel_h` each, plus what is flown before they react.
+pub fn braking_radius(closing: f64, p: &Params) -> f64 {
+    let s = &p.sdffp;
+    let v = closing.max(0.0);
+    s.core_m + v * v / (2.0 * 2.0 * p.drone.accel_h) + v * s.reaction_s
+}
+
+/// The core's strength at distance `d` with full-strength radius `r`: 1 inside, falling
+/// linearly to 0 over `core_falloff_m`.
+pub fn core(d: f64, r: f64, p: &crate::params::SdffpParams) -> f64 {
+    if d <= r {
         1.0
     } else if p.core_falloff_m > 0.0 {
-        (1.0 - (d - p.core_m) / p.core_falloff_m).clamp(0.0, 1.0)
+        (1.0 - (d - r) / p.core_falloff_m).clamp(0.0, 1.0)
     } else {
         0.0
     }
@@ -49,28 +58,37 @@ fn right_of(v: DVec3) -> DVec3 {
     unit_or(DVec3::new(v.y, -v.x, 0.0), DVec3::ZERO)
 }
 
-/// The predicted-conflict term for one obstacle, m/s: with `rel` = self - obstacle and `w` =
-/// own velocity - obstacle velocity, the closest approach within the horizon is at t* and
-/// separation m = rel + w t*; when |m| < protected_m, the velocity change that moves it out to
-/// protected_m in t*: unit(m) (protected_m - |m|) / t*, t* no shorter than a control period.
-pub fn predicted(rel: DVec3, w: DVec3, escape: DVec3, p: &Params) -> DVec3 {
-    let s = &p.sdffp;
-    if s.protected_m <= 0.0 || s.horizon_s <= 0.0 {
-        return DVec3::ZERO;
-    }
+/// The closest approach of a pair moving in straight lines over `horizon` s: (t*, m) with
+/// `rel` = self - obstacle, `w` = own velocity - obstacle velocity, m = rel + w t*.
+pub fn closest(rel: DVec3, w: DVec3, horizon: f64) -> (f64, DVec3) {
     let ww = w.length_squared();
     let t = if ww > 1e-12 {
-        (-rel.dot(w) / ww).clamp(0.0, s.horizon_s)
+        (-rel.dot(w) / ww).clamp(0.0, horizon.max(0.0))
     } else {
         0.0
     };
-    let m = rel + w * t;
+    (t, rel + w * t)
+}
+
+/// The predicted-conflict term for one obstacle, m/s: when the closest approach `(t, m)` is
+/// closer than protected_m, the velocity change that moves it out to protected_m in t:
+/// unit(m) (protected_m - |m|) / t, t no shorter than a control period.
+pub fn predicted(t: f64, m: DVec3, escape: DVec3, p: &Params) -> DVec3 {
+    let s = &p.sdffp;
     let dm = m.length();
-    if dm >= s.protected_m {
+    if s.protected_m <= 0.0 || dm >= s.protected_m {
         return DVec3::ZERO;
     }
-    let dir = unit_or(m, escape);
-    dir * ((s.protected_m - dm) / t.max(p.control.period_s))
+    unit_or(m, escape) * ((s.protected_m - dm) / t.max(p.control.period_s))
+}
+
+/// How much of D-FFP's field acts on a pair whose closest approach misses by `miss` m: all of
+/// it below protected_m / 2, none beyond protected_m, linear between.
+pub fn gate(miss: f64, p: &crate::params::SdffpParams) -> f64 {
+    if p.protected_m <= 0.0 {
+        return 1.0;
+    }
+    ((p.protected_m - miss) / (p.protected_m / 2.0)).clamp(0.0, 1.0)
 }
 
 /// One SD-FFP control step.
@@ -84,21 +102,32 @@ pub fn control(
 ) -> Control {
     let sp = &p.sdffp;
     let reduction = z_reduction(own.pos.z, target.z, own.limits);
+    // The prediction looks no further than the waypoint: the drone stops there.
+    let speed = motion.own_vel.length().max(0.5);
+    let horizon = sp.horizon_s.min(own.pos.distance(target) / speed);
     let mut field = DVec3::ZERO;
     let mut resolution = DVec3::ZERO;
     for (k, o) in obstacles.iter().enumerate() {
         let rel = own.pos - o.pos;
         let d = rel.length();
         let escape = escape_direction(own.heading, own.index, o.index);
-        let s = dffp::strength(own.pos, own.heading, o.pos, o.heading, &p.dffp).max(core(d, sp));
+        let w = motion.own_vel - motion.of(k);
+        let closing = if d > 0.0 { -rel.dot(w) / d } else { 0.0 };
+        let (t, m) = closest(rel, w, horizon);
+        // A drone gives way to the drones before it in the scenario (their sender ids).
+        let yield_m = if o.index < own.index { sp.yield_m } else { 0.0 };
+        let c = core(d, braking_radius(closing, p) + yield_m, sp);
+        let lobe = dffp::strength(own.pos, own.heading, o.pos, o.heading, &p.dffp)
+            * gate(m.length(), sp);
+        let s = lobe.max(c);
         if s > 0.0 {
-            let mut r = unit_or(rel, escape) * s + right_of(-rel) * (sp.swirl * s);
+            let mut r = unit_or(rel, escape) * s + right_of(-rel) * (sp.swirl * c);
             if let Some(k) = reduction {
                 r.z *= k;
             }
             field += r;
         }
-        resolution += predicted(rel, motion.own_vel - motion.of(k), escape, p);
+        resolution += predicted(t, m, escape, p);
     }
     let repulsion = field * (p.control.repulsion_gain * p.control.max_speed) + resolution;
     let command = clamp_speed(attraction + repulsion, p.control.max_speed);
@@ -119,11 +148,16 @@ mod tests {
 
     #[test]
     fn core_by_hand() {
-        let s = crate::params::SdffpParams::default();
-        assert_eq!(core(10.0, &s), 1.0);
-        assert_eq!(core(25.0, &s), 1.0);
-        assert!((core(32.5, &s) - 0.5).abs() < 1e-12);
-        assert_eq!(core(40.0, &s), 0.0);
+        let p = Params::default();
+        let s = &p.sdffp;
+        // Hovering pair: the core is core_m; closing at 20 m/s it grows by 20² / (2 · 5) = 40 m
+        // of braking and 20 × reaction_s of reaction.
+        assert_eq!(braking_radius(-3.0, &p), s.core_m);
+        let r = braking_radius(20.0, &p);
+        assert!((r - (s.core_m + 40.0 + 20.0 * s.reaction_s)).abs() < 1e-12, "{r}");
+        assert_eq!(core(5.0, 12.0, s), 1.0);
+        assert!((core(12.0 + s.core_falloff_m / 2.0, 12.0, s) - 0.5).abs() < 1e-12);
+        assert_eq!(core(12.0 + s.core_falloff_m, 12.0, s), 0.0);
     }
 
     #[test]
@@ -133,10 +167,17 @@ mod tests {
         // so the change is 15 m / 5 s = 3 m/s sideways (away from the other's track).
         let rel = DVec3::new(-5.0, -100.0, 0.0);
         let w = DVec3::new(0.0, 20.0, 0.0);
-        let dv = predicted(rel, w, DVec3::X, &p);
+        let (t, m) = closest(rel, w, 10.0);
+        assert!((t - 5.0).abs() < 1e-12 && (m - DVec3::new(-5.0, 0.0, 0.0)).length() < 1e-12);
+        let dv = predicted(t, m, DVec3::X, &p);
         assert!((dv - DVec3::new(-3.0, 0.0, 0.0)).length() < 1e-12, "{dv}");
-        // Diverging: nothing.
-        assert_eq!(predicted(rel, -w, DVec3::X, &p), DVec3::ZERO);
+        // Diverging: the closest approach is now, 100 m away: nothing.
+        let (t, m) = closest(rel, -w, 10.0);
+        assert_eq!(predicted(t, m, DVec3::X, &p), DVec3::ZERO);
+        // The gate: all of D-FFP's field at a 5 m miss, half at 15 m, none at 20 m.
+        assert_eq!(gate(5.0, &p.sdffp), 1.0);
+        assert!((gate(15.0, &p.sdffp) - 0.5).abs() < 1e-12);
+        assert_eq!(gate(20.0, &p.sdffp), 0.0);
     }
 
     #[test]

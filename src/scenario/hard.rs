@@ -108,7 +108,11 @@ pub fn hard(name: &str) -> Option<Scenario> {
                     depart_s: 4.0 * k as f64,
                     ..drone(
                         format!("fast{}", k + 1),
-                        vec![[0.0, -450.0 - 20.0 * k as f64, ALT], [0.0, 650.0, ALT]],
+                        // Their own ends, 30 m apart across the track, past the slow drone's.
+                        vec![
+                            [0.0, -450.0 - 20.0 * k as f64, ALT],
+                            [-45.0 + 30.0 * k as f64, 650.0, ALT],
+                        ],
                     )
                 });
             }
