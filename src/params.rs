@@ -371,8 +371,6 @@ impl Params {
             "sdffp.core_m" => &mut self.sdffp.core_m,
             "sdffp.reaction_s" => &mut self.sdffp.reaction_s,
             "sdffp.core_falloff_m" => &mut self.sdffp.core_falloff_m,
-            "sdffp.yield_m" => &mut self.sdffp.yield_m,
-            "sdffp.swirl" => &mut self.sdffp.swirl,
             "sdffp.horizon_s" => &mut self.sdffp.horizon_s,
             "sdffp.protected_m" => &mut self.sdffp.protected_m,
             "sdffp.velocity_window_s" => &mut self.sdffp.velocity_window_s,

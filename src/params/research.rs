@@ -21,12 +21,6 @@ pub struct SdffpParams {
     pub reaction_s: f64,
     /// Beyond the core's full-strength radius the push falls linearly to 0 over this, m. 10 m.
     pub core_falloff_m: f64,
-    /// A drone's core is this much wider against drones before it in the scenario (lower
-    /// sender id), m, so that of two drones held apart near their ends one gives way. 10 m.
-    pub yield_m: f64,
-    /// Share of the core's push turned sideways, to the right of the line to the obstacle, in
-    /// [0, 2]. 0.5: the rotation that breaks the head-on deadlock (both keep right, as at sea).
-    pub swirl: f64,
     /// How far ahead conflicts are predicted, s (never past the drone's waypoint). 10 s: a
     /// drone at 10 m/s needs about 4 s to swerve 20 m within 2.5 m/s², so there is margin.
     pub horizon_s: f64,
@@ -47,8 +41,6 @@ impl Default for SdffpParams {
             core_m: 12.0,
             reaction_s: 0.4,
             core_falloff_m: 10.0,
-            yield_m: 10.0,
-            swirl: 0.5,
             horizon_s: 10.0,
             protected_m: 20.0,
             velocity_window_s: 1.0,
@@ -121,8 +113,6 @@ impl Params {
         non_negative("sdffp.core_m", s.core_m)?;
         in_range("sdffp.reaction_s", s.reaction_s, 0.0, 10.0)?;
         non_negative("sdffp.core_falloff_m", s.core_falloff_m)?;
-        non_negative("sdffp.yield_m", s.yield_m)?;
-        in_range("sdffp.swirl", s.swirl, 0.0, 2.0)?;
         non_negative("sdffp.horizon_s", s.horizon_s)?;
         non_negative("sdffp.protected_m", s.protected_m)?;
         in_range("sdffp.velocity_window_s", s.velocity_window_s, 0.0, 5.0)?;

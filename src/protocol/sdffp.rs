@@ -1,23 +1,30 @@
 //! SD-FFP, our safe variant of D-FFP (not the thesis's protocol). It keeps D-FFP's field (the
-//! lobe, the floor, gamma, the virtual limits, every parameter of the `dffp` section) and adds
-//! three cures, one for each way D-FFP loses its separation in this model:
+//! lobe, the floor, gamma, the virtual limits, the yaw along the command, every parameter of
+//! the `dffp` section) and changes when and how hard it pushes, with what a drone can tell
+//! from the beacons: its own velocity and the others', estimated from their beacons.
 //!
-//! 1. **The lobe stays on the track.** D-FFP yaws along its command; when the push reverses the
-//!    command the drone turns round and its lobe leaves the other drone (head-on). SD-FFP yaws
-//!    along its attraction, the way to its waypoint, so its lobe keeps looking where it goes.
-//! 2. **A safety core and a swirl.** Inside `core_m` every obstacle pushes at full strength,
-//!    whatever the lobes (D-FFP's 4 m/s floor is weaker than its 10 m/s pull), and part of every
-//!    push is turned to the right of the line to the obstacle, so that two drones in each
-//!    other's way circle round each other instead of meeting head-on in a local minimum.
-//! 3. **Predicted conflicts.** For a pair whose straight-line motion (own velocity, the other's
-//!    estimated from its beacons) passes closer than `protected_m` within `horizon_s`, the drone
-//!    adds the velocity change that moves the closest approach out to `protected_m` in the time
-//!    left (the Modified Voltage Potential resolution, Eby 1994, as in BlueSky).
+//! 1. **A braking core.** Inside a radius every obstacle pushes at full strength (20 m/s,
+//!    twice the pull), whatever the lobes: `core_m` (12 m) plus the distance the pair needs to
+//!    cancel its closing speed braking at 2.5 m/s² each, plus a reaction's travel. D-FFP's
+//!    4 m/s floor is weaker than its 10 m/s pull, and a lobe that has swung away pushes no
+//!    more than the floor: the core does not depend on either.
+//! 2. **D-FFP's field only for predicted conflicts.** The lobe and the floor act on a pair in
+//!    proportion to how close its straight-line closest approach within `horizon_s` (never past
+//!    the drone's waypoint) comes: all of it below `protected_m / 2`, none beyond
+//!    `protected_m`. D-FFP pushes every drone its lobe sees within 70 m, even one it is
+//!    leaving behind; near shared destinations that holds drones off their ends for ever.
+//! 3. **A predicted-conflict resolution.** For such a pair the drone adds the velocity change
+//!    that moves the closest approach out to `protected_m` in the time left (the Modified
+//!    Voltage Potential, Eby 1994, BlueSky's default resolution), to the right when the
+//!    approach is exactly head-on. It turns a head-on stand-off into a pass.
 //!
-//! Every term is a sum over obstacles of a vector from what the drone hears: still a field.
+//! Every term is a sum over obstacles of a vector from what the drone hears: still a field,
+//! but one that reads velocities (see the README for what each cure buys and what did not work).
 
 use super::dffp::{self, z_reduction};
-use super::{clamp_speed, escape_direction, unit_or, yaw_command, Control, Motion, Obstacle, Ownship};
+use super::{
+    clamp_speed, escape_direction, unit_or, yaw_command, Control, Motion, Obstacle, Ownship,
+};
 use crate::params::Params;
 use glam::DVec3;
 
@@ -26,7 +33,7 @@ use glam::DVec3;
 pub fn reach(p: &Params) -> f64 {
     let s = &p.sdffp;
     let field = p.dffp.fr_dist + p.dffp.alpha;
-    let core = braking_radius(2.0 * p.control.max_speed, p) + s.yield_m + s.core_falloff_m;
+    let core = braking_radius(2.0 * p.control.max_speed, p) + s.core_falloff_m;
     let predicted = s.protected_m + 2.0 * p.control.max_speed * s.horizon_s;
     field.max(core).max(predicted)
 }
@@ -52,12 +59,6 @@ pub fn core(d: f64, r: f64, p: &crate::params::SdffpParams) -> f64 {
     }
 }
 
-/// The horizontal unit vector to the right of looking along `v` (compass frame: the right of
-/// north is east), or zero when `v` has no horizontal part.
-fn right_of(v: DVec3) -> DVec3 {
-    unit_or(DVec3::new(v.y, -v.x, 0.0), DVec3::ZERO)
-}
-
 /// The closest approach of a pair moving in straight lines over `horizon` s: (t*, m) with
 /// `rel` = self - obstacle, `w` = own velocity - obstacle velocity, m = rel + w t*.
 pub fn closest(rel: DVec3, w: DVec3, horizon: f64) -> (f64, DVec3) {
@@ -76,7 +77,8 @@ pub fn closest(rel: DVec3, w: DVec3, horizon: f64) -> (f64, DVec3) {
 pub fn predicted(t: f64, m: DVec3, escape: DVec3, p: &Params) -> DVec3 {
     let s = &p.sdffp;
     let dm = m.length();
-    if s.protected_m <= 0.0 || dm >= s.protected_m {
+    // Only an approach still to come: a pair already at its closest is the core's business.
+    if s.protected_m <= 0.0 || dm >= s.protected_m || t <= 0.0 {
         return DVec3::ZERO;
     }
     unit_or(m, escape) * ((s.protected_m - dm) / t.max(p.control.period_s))
@@ -114,14 +116,12 @@ pub fn control(
         let w = motion.own_vel - motion.of(k);
         let closing = if d > 0.0 { -rel.dot(w) / d } else { 0.0 };
         let (t, m) = closest(rel, w, horizon);
-        // A drone gives way to the drones before it in the scenario (their sender ids).
-        let yield_m = if o.index < own.index { sp.yield_m } else { 0.0 };
-        let c = core(d, braking_radius(closing, p) + yield_m, sp);
+        let c = core(d, braking_radius(closing, p), sp);
         let lobe = dffp::strength(own.pos, own.heading, o.pos, o.heading, &p.dffp)
             * gate(m.length(), sp);
         let s = lobe.max(c);
         if s > 0.0 {
-            let mut r = unit_or(rel, escape) * s + right_of(-rel) * (sp.swirl * c);
+            let mut r = unit_or(rel, escape) * s;
             if let Some(k) = reduction {
                 r.z *= k;
             }
@@ -135,8 +135,7 @@ pub fn control(
         attraction,
         repulsion,
         command,
-        // Cure 1: the heading (and so the lobe) follows the way to the waypoint.
-        yaw: yaw_command(attraction, own.heading),
+        yaw: yaw_command(command, own.heading),
         limits: own.limits,
     }
 }
@@ -181,7 +180,10 @@ mod tests {
     }
 
     #[test]
-    fn yaws_along_the_track_not_the_command() {
+    fn core_pushes_whatever_the_lobes() {
+        // A hovering obstacle 11 m to the east of a drone flying north: neither lobe sees it
+        // (both at 90 degrees), no conflict is predicted, but it is inside the 12 m core: the
+        // push is the full 20 m/s, west.
         let p = Params::default();
         let own = Ownship {
             pos: DVec3::new(0.0, 0.0, 40.0),
@@ -190,15 +192,25 @@ mod tests {
             limits: VirtualLimits::default(),
         };
         let o = Obstacle {
-            pos: DVec3::new(0.0, 30.0, 40.0),
-            heading: std::f64::consts::PI,
+            pos: DVec3::new(11.0, 0.0, 40.0),
+            heading: 0.0,
             index: 1,
         };
         let target = DVec3::new(0.0, 300.0, 40.0);
         let a = super::super::attraction(own.pos, target, &p);
-        let c = control(&own, target, a, &[o], &Motion::default(), &p);
-        // Pushed back and to the right (east), yet still facing north.
-        assert!(c.command.y < 0.0 && c.command.x > 0.0, "{}", c.command);
-        assert_eq!(c.yaw, 0.0);
+        let motion = Motion {
+            own_vel: DVec3::new(0.0, 10.0, 0.0),
+            obstacle_vel: &[],
+        };
+        let c = control(&own, target, a, &[o], &motion, &p);
+        assert!((c.repulsion - DVec3::new(-20.0, 0.0, 0.0)).length() < 1e-9, "{}", c.repulsion);
+        // 40 m east instead: outside the core (12 + 10 m of falloff), no conflict: nothing,
+        // where D-FFP would push with its 4 m/s floor.
+        let far = Obstacle {
+            pos: DVec3::new(40.0, 0.0, 40.0),
+            ..o
+        };
+        let c = control(&own, target, a, &[far], &motion, &p);
+        assert_eq!(c.repulsion, DVec3::ZERO);
     }
 }
