@@ -267,7 +267,13 @@ fn cmd_compare(
         ));
     }
     let seeds: Vec<u64> = (1..=seeds).collect();
-    let result = compare::compare(&cases, &protocols, &params, &seeds, sweep::default_threads())?;
+    let result = compare::compare(
+        &cases,
+        &protocols,
+        &params,
+        &seeds,
+        sweep::default_threads(),
+    )?;
     out(&if as_json {
         json(&result)
     } else {

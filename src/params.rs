@@ -11,9 +11,9 @@ use ts_rs::TS;
 /// The format tag a parameters file may carry.
 pub const PARAMS_FORMAT: &str = "dffp-params/1";
 
-/// All parameters of a run.
-#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize, TS)]
-#[serde(default, deny_unknown_fields)]
+/// All parameters of a run. Read by `read.rs` (one map reader over [`read::SECTIONS`] and
+/// `slot()`, instead of a derived visitor per section, which cost the page 13 KB).
+#[derive(Debug, Clone, Default, PartialEq, Serialize, TS)]
 pub struct Params {
     /// Optional format tag; when present it must be `dffp-params/1`.
     #[serde(skip_serializing_if = "Option::is_none")]
@@ -210,6 +210,7 @@ impl Default for MetricsParams {
     }
 }
 
+pub mod read;
 mod research;
 pub use research::{ArduSimParams, OrcaParams, SdffpParams};
 

@@ -17,7 +17,7 @@ use crate::scenario::source::{
     from_json_file, from_kml_placemarks, resolve, seed_from_f64, ScenarioSource,
 };
 use crate::scenario::Scenario;
-use crate::sim::{baseline_time, World};
+use crate::sim::{baseline, Baseline, World};
 use serde::de::DeserializeOwned;
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
@@ -175,17 +175,14 @@ pub fn run(request: JsValue) -> Result<JsValue, JsError> {
     r.execute().map(|rep| to_js(&rep)).map_err(js_err)
 }
 
-/// The no-avoidance mission time of a scenario object, s (null if even that does not complete).
-#[wasm_bindgen(js_name = baselineTime)]
-pub fn baseline_time_js(
-    scenario: JsValue,
-    params: JsValue,
-    seed: f64,
-) -> Result<Option<f64>, JsError> {
+/// The no-avoidance run of a scenario object: `{time_s, conflicts}` (time null if even that
+/// does not complete).
+#[wasm_bindgen(js_name = baseline)]
+pub fn baseline_js(scenario: JsValue, params: JsValue, seed: f64) -> Result<JsValue, JsError> {
     let s: Scenario = from_js(scenario, "scenario")?;
     let p = params_from(params)?;
     let seed = seed_from_f64(seed).map_err(js_err)?;
-    baseline_time(&s, &p, seed).map_err(js_err)
+    baseline(&s, &p, seed).map(|b| to_js(&b)).map_err(js_err)
 }
 
 /// A live simulation for one pane.
@@ -307,8 +304,21 @@ impl Sim {
         self.world.set_params(&p).map_err(js_err)
     }
 
-    /// The run's report so far (as `dffp run --json`), with the given baseline time.
-    pub fn report(&self, baseline: Option<f64>) -> JsValue {
-        to_js(&self.world.report(baseline))
+    /// The run's report so far (as `dffp run --json`), with the baseline's time and conflicts.
+    pub fn report(&self, baseline_time: Option<f64>, baseline_conflicts: Option<f64>) -> JsValue {
+        let b = baseline_time.map(|t| Baseline {
+            time_s: Some(t),
+            conflicts: baseline_conflicts.unwrap_or(0.0).max(0.0) as u64,
+        });
+        to_js(&self.world.report(b.as_ref()))
+    }
+
+    /// BlueSky's live counts: `[pairs in conflict at the last detection, pairs in LoS now]`.
+    #[wasm_bindgen(js_name = liveCounts)]
+    pub fn live_counts(&self) -> Vec<f64> {
+        vec![
+            self.world.conflicts().now() as f64,
+            self.world.los().now() as f64,
+        ]
     }
 }

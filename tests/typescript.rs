@@ -12,12 +12,12 @@
 
 use dffp::experiments::sweep::{Setting, SweepGrid, SweepResult, SweepRow};
 use dffp::params::{
-    CommsParams, ControlParams, DffpParams, DroneParams, FfpParams, MetricsParams, ParamInfo,
-    Params,
+    ArduSimParams, CommsParams, ControlParams, DffpParams, DroneParams, FfpParams, MetricsParams,
+    OrcaParams, ParamInfo, Params, SdffpParams,
 };
 use dffp::scenario::builtin::ScenarioInfo;
 use dffp::scenario::{DroneSpec, Scenario};
-use dffp::sim::{frame, DroneReport, RunReport, Status};
+use dffp::sim::{frame, Baseline, DroneReport, RunReport, Status};
 use std::path::Path;
 use ts_rs::{Config, TS};
 
@@ -46,12 +46,16 @@ fn generated() -> String {
         decl::<DroneParams>(&cfg),
         decl::<CommsParams>(&cfg),
         decl::<MetricsParams>(&cfg),
+        decl::<SdffpParams>(&cfg),
+        decl::<OrcaParams>(&cfg),
+        decl::<ArduSimParams>(&cfg),
         decl::<ParamInfo>(&cfg),
         decl::<Scenario>(&cfg),
         decl::<DroneSpec>(&cfg),
         decl::<ScenarioInfo>(&cfg),
         decl::<RunReport>(&cfg),
         decl::<DroneReport>(&cfg),
+        decl::<Baseline>(&cfg),
         decl::<Setting>(&cfg),
         decl::<SweepGrid>(&cfg),
         decl::<SweepRow>(&cfg),

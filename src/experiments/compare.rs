@@ -42,8 +42,9 @@ impl Case {
 
     fn scenario(&self, seed: u64) -> Result<Scenario> {
         match self {
-            Case::Builtin(n) => builtin(n)
-                .ok_or_else(|| Error::field("scenarios", format!("no built-in \"{n}\""))),
+            Case::Builtin(n) => {
+                builtin(n).ok_or_else(|| Error::field("scenarios", format!("no built-in \"{n}\"")))
+            }
             Case::Random(n) => random::generate(*n, seed),
         }
     }
@@ -51,7 +52,10 @@ impl Case {
 
 /// The default cases: the five canonical conflicts, the hard cases, random 10, 25 and 50.
 pub fn default_cases() -> Vec<Case> {
-    let mut v: Vec<Case> = CANONICAL.iter().map(|n| Case::Builtin((*n).into())).collect();
+    let mut v: Vec<Case> = CANONICAL
+        .iter()
+        .map(|n| Case::Builtin((*n).into()))
+        .collect();
     v.extend(HARD_NAMES.iter().map(|n| Case::Builtin((*n).into())));
     v.extend([10, 25, 50].map(Case::Random));
     v
@@ -328,7 +332,11 @@ pub fn text(c: &Comparison) -> String {
     ];
     let mut last = String::new();
     for cell in &c.cells {
-        let case = if cell.case == last { String::new() } else { cell.case.clone() };
+        let case = if cell.case == last {
+            String::new()
+        } else {
+            cell.case.clone()
+        };
         last = cell.case.clone();
         lines.push(format!(
             "{:<9} {:<8} {:>2}/{:<2} {} /{} {} /{} {:>5} ({:>2}) {:>8.3} {:>10.1} {} {} {} {:>7} {:>10}",
@@ -362,7 +370,8 @@ pub fn text(c: &Comparison) -> String {
                 .filter(|x| &x.protocol == p && CANONICAL.contains(&x.case.as_str()))
                 .filter_map(|x| x.overhead_mean_s)
                 .collect();
-            (v.len() == CANONICAL.len()).then(|| format!("{p} {:.2} s", v.iter().sum::<f64>() / 5.0))
+            (v.len() == CANONICAL.len())
+                .then(|| format!("{p} {:.2} s", v.iter().sum::<f64>() / 5.0))
         })
         .collect();
     if !five.is_empty() {
@@ -389,7 +398,10 @@ mod tests {
             .unwrap_err()
             .message()
             .starts_with("scenarios: \"randomx\""));
-        assert!(parse_cases("NOPE").unwrap_err().message().contains("unknown scenario"));
+        assert!(parse_cases("NOPE")
+            .unwrap_err()
+            .message()
+            .contains("unknown scenario"));
         assert!(parse_cases(" , ").is_err());
     }
 }

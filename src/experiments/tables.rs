@@ -11,7 +11,8 @@ use crate::sim::RunReport;
 pub fn field_metrics(runs: &[RunReport], lookahead_s: f64) -> String {
     let mut lines = vec![
         format!("The field's metrics (conflicts predicted {lookahead_s} s ahead; see the README)"),
-        "scenario  protocol  LoS  LoS s  max intr  conflicts   IPR    DEP  route eff  extra m".to_string(),
+        "scenario  protocol  LoS  LoS s  max intr  conflicts   IPR    DEP  route eff  extra m"
+            .to_string(),
     ];
     for r in runs {
         lines.push(format!(
@@ -39,7 +40,12 @@ fn cell(r: Option<&RunReport>) -> String {
             opt(r.min_separation_m, 7, 2),
             r.los_events
         ),
-        Some(r) => format!("{:>7} {} {:>3}", "DNF", opt(r.min_separation_m, 7, 2), r.los_events),
+        Some(r) => format!(
+            "{:>7} {} {:>3}",
+            "DNF",
+            opt(r.min_separation_m, 7, 2),
+            r.los_events
+        ),
         None => format!("{:>19}", "-"),
     }
 }
@@ -47,15 +53,25 @@ fn cell(r: Option<&RunReport>) -> String {
 /// Table 5.1 with any protocols (`dffp table --protocols ...`): per canonical scenario, the
 /// baseline, then each protocol's overhead, minimum separation and LoS events; then the means.
 pub fn table_of(runs: &[RunReport], protocols: &[Protocol], seed: u64) -> String {
-    let ps: Vec<Protocol> = protocols.iter().copied().filter(|&p| p != Protocol::None).collect();
+    let ps: Vec<Protocol> = protocols
+        .iter()
+        .copied()
+        .filter(|&p| p != Protocol::None)
+        .collect();
     let mut head = "scenario  base s".to_string();
     for p in &ps {
         head.push_str(&format!(" | {:>7} ST   min d LoS", p.name()));
     }
-    let mut lines = vec![format!("Table 5.1 on this model (seed {seed}), any protocol"), head];
+    let mut lines = vec![
+        format!("Table 5.1 on this model (seed {seed}), any protocol"),
+        head,
+    ];
     let mut sums = vec![(0.0, 0.0, 0u64, 0usize); ps.len()];
     for name in CANONICAL {
-        let find = |p: Protocol| runs.iter().find(|r| r.scenario == name && r.protocol == p.name());
+        let find = |p: Protocol| {
+            runs.iter()
+                .find(|r| r.scenario == name && r.protocol == p.name())
+        };
         let base = find(Protocol::None).and_then(|r| r.mission_time_s);
         let mut line = format!("{name:<8} {}", opt(base, 7, 2));
         for (k, &p) in ps.iter().enumerate() {
@@ -82,8 +98,14 @@ pub fn table_of(runs: &[RunReport], protocols: &[Protocol], seed: u64) -> String
         }
     }
     lines.push(mean);
-    let thesis = THESIS_TABLE_5_1.iter().map(|r| r.dffp_overhead_s).sum::<f64>() / 5.0;
-    lines.push(format!("(The thesis's D-FFP in ArduSim: mean overhead {thesis:.2} s.)"));
+    let thesis = THESIS_TABLE_5_1
+        .iter()
+        .map(|r| r.dffp_overhead_s)
+        .sum::<f64>()
+        / 5.0;
+    lines.push(format!(
+        "(The thesis's D-FFP in ArduSim: mean overhead {thesis:.2} s.)"
+    ));
     lines.join("\n")
 }
 

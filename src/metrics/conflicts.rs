@@ -15,6 +15,7 @@
 //! pairs whose boxes overlap are tested, each once (in the cell holding the low corner of the
 //! overlap). Two drones can only come within R of each other if their boxes overlap.
 
+use super::los::{key_pair, pair_key};
 use glam::DVec3;
 
 #[derive(Debug, Clone, Copy)]
@@ -33,11 +34,17 @@ pub struct Conflicts {
     lookahead: f64,
     events: u64,
     per_drone: Vec<u64>,
-    prev: Vec<(u32, u32)>,
-    cur: Vec<(u32, u32)>,
+    prev: Vec<u64>,
+    cur: Vec<u64>,
     swept: Vec<Swept>,
-    entries: Vec<(i64, i64, u32)>,
+    /// (cell x, cell y, swept index) packed in 20 + 20 + 24 bits, sorted: one `u64` sort.
+    entries: Vec<u64>,
+    scratch: Vec<u64>,
 }
+
+/// Bits of a cell coordinate (relative to the lowest cell) and of a drone index in an entry.
+const CELL_BITS: u32 = 20;
+const INDEX_BITS: u32 = 24;
 
 /// Whether two drones at relative position `rel` (m) and relative velocity `w` (m/s) come
 /// closer than `r` m within `lookahead` s, moving in straight lines.
@@ -65,6 +72,7 @@ impl Conflicts {
             cur: Vec::new(),
             swept: Vec::new(),
             entries: Vec::new(),
+            scratch: Vec::new(),
         }
     }
 
@@ -88,29 +96,49 @@ impl Conflicts {
                 hi: (pos.x.max(end.x) + half, pos.y.max(end.y) + half),
             });
         }
-        let cell = (4.0 * r).max(vmax * t / 2.0).max(1.0);
-        let key = |v: f64| (v / cell).floor() as i64;
+        let (mut x0, mut y0, mut x1, mut y1) = (
+            f64::INFINITY,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::NEG_INFINITY,
+        );
+        for s in &self.swept {
+            (x0, y0) = (x0.min(s.lo.0), y0.min(s.lo.1));
+            (x1, y1) = (x1.max(s.hi.0), y1.max(s.hi.1));
+        }
+        // Cells wide enough that a box spans at most 4 x 4 of them, and few enough to number.
+        let mut cell = (4.0 * r).max(vmax * t / 2.0).max(1.0);
+        let limit = f64::from(1u32 << CELL_BITS) - 2.0;
+        while (x1 - x0) / cell > limit || (y1 - y0) / cell > limit {
+            cell *= 2.0;
+        }
+        let key = |v: f64, v0: f64| ((v - v0) / cell).floor().max(0.0) as u64;
         self.entries.clear();
-        for (k, s) in self.swept.iter().enumerate() {
-            for cx in key(s.lo.0)..=key(s.hi.0) {
-                for cy in key(s.lo.1)..=key(s.hi.1) {
-                    self.entries.push((cx, cy, k as u32));
+        for (k, s) in self.swept.iter().enumerate().take(1 << INDEX_BITS) {
+            for cx in key(s.lo.0, x0)..=key(s.hi.0, x0) {
+                for cy in key(s.lo.1, y0)..=key(s.hi.1, y0) {
+                    self.entries
+                        .push((((cx << CELL_BITS) | cy) << INDEX_BITS) | k as u64);
                 }
             }
         }
-        self.entries.sort_unstable();
+        super::sort_keys(&mut self.entries, &mut self.scratch);
         self.cur.clear();
+        let index_mask = (1u64 << INDEX_BITS) - 1;
         let mut start = 0;
         while start < self.entries.len() {
-            let cell_of = |e: Option<&(i64, i64, u32)>| e.map(|&(x, y, _)| (x, y));
+            let cell_of = |e: Option<&u64>| e.map(|&e| e >> INDEX_BITS);
             let here = cell_of(self.entries.get(start));
             let mut end = start;
             while end < self.entries.len() && cell_of(self.entries.get(end)) == here {
                 end += 1;
             }
             let group = self.entries.get(start..end).unwrap_or_default();
-            for (n, &(cx, cy, a)) in group.iter().enumerate() {
-                for &(_, _, b) in group.iter().skip(n + 1) {
+            let here = here.unwrap_or(0);
+            for (n, &ea) in group.iter().enumerate() {
+                let a = ea & index_mask;
+                for &eb in group.iter().skip(n + 1) {
+                    let b = eb & index_mask;
                     let (Some(sa), Some(sb)) =
                         (self.swept.get(a as usize), self.swept.get(b as usize))
                     else {
@@ -119,19 +147,20 @@ impl Conflicts {
                     let lo = (sa.lo.0.max(sb.lo.0), sa.lo.1.max(sb.lo.1));
                     let overlap = lo.0 <= sa.hi.0.min(sb.hi.0) && lo.1 <= sa.hi.1.min(sb.hi.1);
                     // Each overlapping pair is tested in one cell only: the overlap's low corner's.
-                    if !overlap || (key(lo.0), key(lo.1)) != (cx, cy) {
+                    if !overlap || ((key(lo.0, x0) << CELL_BITS) | key(lo.1, y0)) != here {
                         continue;
                     }
                     if predicted_within(sb.pos - sa.pos, sb.vel - sa.vel, r, t) {
-                        self.cur.push((sa.id.min(sb.id), sa.id.max(sb.id)));
+                        self.cur.push(pair_key(sa.id.min(sb.id), sa.id.max(sb.id)));
                     }
                 }
             }
             start = end;
         }
-        self.cur.sort_unstable();
-        for &(i, j) in &self.cur {
-            if self.prev.binary_search(&(i, j)).is_err() {
+        super::sort_keys(&mut self.cur, &mut self.scratch);
+        for &key in &self.cur {
+            if self.prev.binary_search(&key).is_err() {
+                let (i, j) = key_pair(key);
                 self.events += 1;
                 for k in [i, j] {
                     if let Some(c) = self.per_drone.get_mut(k as usize) {
@@ -159,8 +188,8 @@ impl Conflicts {
     }
 
     /// The pairs in conflict at the last detection, lower index first, sorted.
-    pub fn pairs(&self) -> &[(u32, u32)] {
-        &self.prev
+    pub fn pairs(&self) -> impl Iterator<Item = (u32, u32)> + '_ {
+        self.prev.iter().map(|&k| key_pair(k))
     }
 }
 
@@ -174,13 +203,33 @@ mod tests {
         // just; 610 m apart they do not.
         let w = DVec3::new(0.0, -20.0, 0.0);
         assert!(predicted_within(DVec3::new(0.0, 595.0, 0.0), w, 10.0, 30.0));
-        assert!(!predicted_within(DVec3::new(0.0, 611.0, 0.0), w, 10.0, 30.0));
+        assert!(!predicted_within(
+            DVec3::new(0.0, 611.0, 0.0),
+            w,
+            10.0,
+            30.0
+        ));
         // Crossing with a 12 m miss: not a conflict; 8 m: a conflict.
-        assert!(!predicted_within(DVec3::new(12.0, 100.0, 0.0), w, 10.0, 30.0));
+        assert!(!predicted_within(
+            DVec3::new(12.0, 100.0, 0.0),
+            w,
+            10.0,
+            30.0
+        ));
         assert!(predicted_within(DVec3::new(8.0, 100.0, 0.0), w, 10.0, 30.0));
         // Diverging, or hovering apart: never.
-        assert!(!predicted_within(DVec3::new(0.0, 50.0, 0.0), -w, 10.0, 30.0));
-        assert!(!predicted_within(DVec3::new(0.0, 50.0, 0.0), DVec3::ZERO, 10.0, 30.0));
+        assert!(!predicted_within(
+            DVec3::new(0.0, 50.0, 0.0),
+            -w,
+            10.0,
+            30.0
+        ));
+        assert!(!predicted_within(
+            DVec3::new(0.0, 50.0, 0.0),
+            DVec3::ZERO,
+            10.0,
+            30.0
+        ));
         // Already inside: in conflict.
         assert!(predicted_within(DVec3::new(0.0, 5.0, 0.0), -w, 10.0, 30.0));
     }
@@ -202,7 +251,11 @@ mod tests {
         assert_eq!((c.events(), c.now()), (1, 1));
         // Drone 0 turns away (east): the conflict ends; then turns back: a second event.
         c.observe(vec![
-            (DVec3::new(0.0, 20.0, 40.0), DVec3::new(10.0, 0.0, 0.0), true),
+            (
+                DVec3::new(0.0, 20.0, 40.0),
+                DVec3::new(10.0, 0.0, 0.0),
+                true,
+            ),
             (DVec3::new(0.0, 200.0, 40.0), DVec3::ZERO, true),
             (DVec3::new(5000.0, 0.0, 40.0), DVec3::ZERO, true),
         ]);
@@ -249,6 +302,6 @@ mod tests {
             }
         }
         assert!(!want.is_empty());
-        assert_eq!(c.pairs(), &want[..]);
+        assert_eq!(c.pairs().collect::<Vec<_>>(), want);
     }
 }

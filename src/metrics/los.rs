@@ -59,9 +59,21 @@ pub struct Los {
     collision_distance: f64,
     total: LosFigures,
     per_drone: Vec<LosFigures>,
-    /// The pairs in LoS at the last observation, sorted.
-    prev: Vec<(u32, u32)>,
-    cur: Vec<(u32, u32)>,
+    /// The pairs in LoS at the last observation, as [`pair_key`]s, sorted.
+    prev: Vec<u64>,
+    cur: Vec<u64>,
+    scratch: Vec<u64>,
+}
+
+/// A pair (i, j) as one sortable number, i in the high half: every pair set of the metrics is
+/// a sorted `Vec<u64>`, so that the WebAssembly build carries one sort, not one per tuple type.
+pub fn pair_key(i: u32, j: u32) -> u64 {
+    (u64::from(i) << 32) | u64::from(j)
+}
+
+/// The pair of a [`pair_key`].
+pub fn key_pair(k: u64) -> (u32, u32) {
+    ((k >> 32) as u32, k as u32)
 }
 
 impl Los {
@@ -73,6 +85,7 @@ impl Los {
             per_drone: vec![LosFigures::default(); n],
             prev: Vec::new(),
             cur: Vec::new(),
+            scratch: Vec::new(),
         }
     }
 
@@ -81,10 +94,11 @@ impl Los {
     /// `time_s` is steps in LoS times the step.
     pub fn observe(&mut self, inside: &[(u32, u32, f64)], counted: bool) {
         self.cur.clear();
-        self.cur.extend(inside.iter().map(|&(i, j, _)| (i, j)));
-        self.cur.sort_unstable();
+        self.cur
+            .extend(inside.iter().map(|&(i, j, _)| pair_key(i, j)));
+        super::sort_keys(&mut self.cur, &mut self.scratch);
         for &(i, j, d) in inside {
-            let entered = self.prev.binary_search(&(i, j)).is_err();
+            let entered = self.prev.binary_search(&pair_key(i, j)).is_err();
             self.total.add(entered, d, counted);
             for k in [i, j] {
                 if let Some(f) = self.per_drone.get_mut(k as usize) {

@@ -10,7 +10,9 @@ pub fn planned_length(route: &[[f64; 3]], waypoint_radius: f64) -> Option<f64> {
     let legs: f64 = route
         .windows(2)
         .map(|w| match w {
-            [a, b] => ((b[0] - a[0]).powi(2) + (b[1] - a[1]).powi(2) + (b[2] - a[2]).powi(2)).sqrt(),
+            [a, b] => {
+                ((b[0] - a[0]).powi(2) + (b[1] - a[1]).powi(2) + (b[2] - a[2]).powi(2)).sqrt()
+            }
             _ => 0.0,
         })
         .sum();
@@ -35,8 +37,14 @@ mod tests {
         // Flown 750 m: 695 / 750.
         assert!((efficiency(Some(695.0), 750.0).unwrap() - 0.926_666_666_666_666_7).abs() < 1e-12);
         // A 3-D leg: (3, 4, 12) is 13 m.
-        assert_eq!(planned_length(&[[0.0, 0.0, 0.0], [3.0, 4.0, 12.0]], 5.0), Some(8.0));
-        assert_eq!(planned_length(&[[0.0, 0.0, 0.0], [3.0, 0.0, 0.0]], 5.0), None);
+        assert_eq!(
+            planned_length(&[[0.0, 0.0, 0.0], [3.0, 4.0, 12.0]], 5.0),
+            Some(8.0)
+        );
+        assert_eq!(
+            planned_length(&[[0.0, 0.0, 0.0], [3.0, 0.0, 0.0]], 5.0),
+            None
+        );
         assert_eq!(efficiency(Some(10.0), 0.0), None);
     }
 }

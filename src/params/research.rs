@@ -1,6 +1,7 @@
 //! The parameters of what this project adds beyond the thesis: the safe variant `sdffp`, the
-//! ORCA reference and the ArduSim-like model. Each section has serde defaults, so parameter
-//! files written before they existed still load.
+//! ORCA reference and the ArduSim-like model. Every field is optional (its default when absent,
+//! so parameter files written before these sections existed still load) and an unknown field
+//! is an error, as in the other sections (all are read by `params::read`).
 
 use super::{ticks_of, Params};
 use crate::error::{in_range, non_negative, positive, Result};
@@ -123,7 +124,12 @@ impl Params {
         let a = &self.ardusim;
         in_range("ardusim.velocity_tau_s", a.velocity_tau_s, 0.0, 10.0)?;
         in_range("ardusim.beacon_quantum_m", a.beacon_quantum_m, 0.0, 100.0)?;
-        in_range("ardusim.telemetry_period_s", a.telemetry_period_s, 0.0, 10.0)?;
+        in_range(
+            "ardusim.telemetry_period_s",
+            a.telemetry_period_s,
+            0.0,
+            10.0,
+        )?;
         Ok(())
     }
 
@@ -135,7 +141,11 @@ impl Params {
         if !a.enabled || a.telemetry_period_s <= 0.0 {
             return None;
         }
-        Some((a.telemetry_period_s / self.drone.physics_dt_s).round().max(1.0) as u64)
+        Some(
+            (a.telemetry_period_s / self.drone.physics_dt_s)
+                .round()
+                .max(1.0) as u64,
+        )
     }
 
     /// Physics steps between two conflict detections (validated: at least 1).

@@ -69,9 +69,7 @@ impl Protocol {
             "orca" => Ok(Protocol::Orca),
             _ => Err(Error::field(
                 "protocol",
-                format!(
-                    "unknown protocol \"{s}\" (expected none, ffp, dffp, sdffp or orca)"
-                ),
+                format!("unknown protocol \"{s}\" (expected none, ffp, dffp, sdffp or orca)"),
             )),
         }
     }

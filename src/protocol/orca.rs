@@ -85,13 +85,14 @@ pub fn control(
         time_horizon: o.time_horizon_s as f32,
         obstacle_time_horizon: o.time_horizon_s as f32,
     };
-    // period_s is validated to at least the 0.001 s physics step, so the time step is positive.
+    // period_s is validated to at least the 0.001 s physics step; the floor also lets the
+    // optimiser see that dodgy's positive-time-step assertion holds.
     let v = me.compute_avoiding_velocity(
         &neighbours,
         &[],
         flat(attraction),
         h_max as f32,
-        p.control.period_s as f32,
+        (p.control.period_s as f32).max(1e-3),
         &options,
     );
     let (vx, vy) = (f64::from(v.x), f64::from(v.y));

@@ -117,8 +117,8 @@ pub fn control(
         let closing = if d > 0.0 { -rel.dot(w) / d } else { 0.0 };
         let (t, m) = closest(rel, w, horizon);
         let c = core(d, braking_radius(closing, p), sp);
-        let lobe = dffp::strength(own.pos, own.heading, o.pos, o.heading, &p.dffp)
-            * gate(m.length(), sp);
+        let lobe =
+            dffp::strength(own.pos, own.heading, o.pos, o.heading, &p.dffp) * gate(m.length(), sp);
         let s = lobe.max(c);
         if s > 0.0 {
             let mut r = unit_or(rel, escape) * s;
@@ -153,7 +153,10 @@ mod tests {
         // of braking and 20 × reaction_s of reaction.
         assert_eq!(braking_radius(-3.0, &p), s.core_m);
         let r = braking_radius(20.0, &p);
-        assert!((r - (s.core_m + 40.0 + 20.0 * s.reaction_s)).abs() < 1e-12, "{r}");
+        assert!(
+            (r - (s.core_m + 40.0 + 20.0 * s.reaction_s)).abs() < 1e-12,
+            "{r}"
+        );
         assert_eq!(core(5.0, 12.0, s), 1.0);
         assert!((core(12.0 + s.core_falloff_m / 2.0, 12.0, s) - 0.5).abs() < 1e-12);
         assert_eq!(core(12.0 + s.core_falloff_m, 12.0, s), 0.0);
@@ -203,7 +206,11 @@ mod tests {
             obstacle_vel: &[],
         };
         let c = control(&own, target, a, &[o], &motion, &p);
-        assert!((c.repulsion - DVec3::new(-20.0, 0.0, 0.0)).length() < 1e-9, "{}", c.repulsion);
+        assert!(
+            (c.repulsion - DVec3::new(-20.0, 0.0, 0.0)).length() < 1e-9,
+            "{}",
+            c.repulsion
+        );
         // 40 m east instead: outside the core (12 + 10 m of falloff), no conflict: nothing,
         // where D-FFP would push with its 4 m/s floor.
         let far = Obstacle {

@@ -69,49 +69,112 @@ fn slow_route(a: [f64; 3], b: [f64; 3], step: f64) -> Vec<[f64; 3]> {
         .collect()
 }
 
+/// One drone of a hard case, as constant data (cheaper in the WebAssembly build than code).
+struct Spec {
+    id: &'static str,
+    from: [f64; 3],
+    to: [f64; 3],
+    avoids: bool,
+    depart_s: f64,
+}
+
+const fn spec(id: &'static str, from: [f64; 3], to: [f64; 3]) -> Spec {
+    Spec {
+        id,
+        from,
+        to,
+        avoids: true,
+        depart_s: 0.0,
+    }
+}
+
+/// The cases that are plain data: (name, description, drones).
+const PLAIN: [(&str, &str, &[Spec]); 3] = [
+    (
+        "HOALT",
+        "Head-on 500 m apart while changing altitude, 30 to 70 m against 70 to 30 m: the lobes look through each other at a slant and D-FFP's vertical push shrinks near its virtual limits.",
+        &[
+            spec("uav1", [0.0, -250.0, 30.0], [0.0, 250.0, 70.0]),
+            spec("uav2", [0.0, 250.0, 70.0], [0.0, -250.0, 30.0]),
+        ],
+    ),
+    (
+        "INTRUDER",
+        "A drone that does not avoid crosses the tracks of a cooperative pair flying side by side 30 m apart: the pair must take all the avoidance without pushing each other into it.",
+        &[
+            spec("left", [-15.0, -250.0, ALT], [-15.0, 250.0, ALT]),
+            spec("right", [15.0, -250.0, ALT], [15.0, 250.0, ALT]),
+            Spec {
+                avoids: false,
+                depart_s: 2.0,
+                ..spec("intruder", [-230.0, 5.0, ALT], [230.0, 5.0, ALT])
+            },
+        ],
+    ),
+    (
+        "CONVERGE",
+        "Two tracks crossing at 11 degrees: they close at 2 m/s, each sees the other far off its heading (only the omnidirectional floor pushes) and the closest approach is a long way ahead.",
+        &[
+            spec("uav1", [-30.0, -300.0, ALT], [30.0, 300.0, ALT]),
+            spec("uav2", [30.0, -300.0, ALT], [-30.0, 300.0, ALT]),
+        ],
+    ),
+];
+
+fn from_spec(s: &Spec) -> DroneSpec {
+    DroneSpec {
+        avoids: s.avoids,
+        depart_s: s.depart_s,
+        ..drone(s.id.to_string(), vec![s.from, s.to])
+    }
+}
+
 /// A hard case by name (case-insensitive).
 pub fn hard(name: &str) -> Option<Scenario> {
     let up = name.to_ascii_uppercase();
+    if let Some((n, desc, drones)) = PLAIN.iter().find(|c| c.0 == up) {
+        return Some(scenario(n, desc, drones.iter().map(from_spec).collect()));
+    }
     Some(match up.as_str() {
-        "HOALT" => scenario(
-            "HOALT",
-            "Head-on 500 m apart while changing altitude, 30 to 70 m against 70 to 30 m: the lobes look through each other at a slant and D-FFP's vertical push shrinks near its virtual limits.",
-            vec![
-                drone("uav1".into(), vec![[0.0, -250.0, 30.0], [0.0, 250.0, 70.0]]),
-                drone("uav2".into(), vec![[0.0, 250.0, 70.0], [0.0, -250.0, 30.0]]),
-            ],
-        ),
         "RING4" => ring(4),
         "RING8" => ring(8),
         "RING16" => ring(16),
         "CROSS4" => {
             // Four arms, each drone 15 m farther out than the last (1.5 s later at the centre).
-            let arm = |k: usize, id: &str| {
-                let a = PI / 2.0 * k as f64;
-                let r = 200.0 + 15.0 * k as f64;
-                let (s, c) = (libm::sin(a), libm::cos(a));
-                drone(id.into(), vec![[s * r, c * r, ALT], [-s * 250.0, -c * 250.0, ALT]])
-            };
+            let drones = ["north", "east", "south", "west"]
+                .iter()
+                .enumerate()
+                .map(|(k, id)| {
+                    let a = PI / 2.0 * k as f64;
+                    let r = 200.0 + 15.0 * k as f64;
+                    let (s, c) = (libm::sin(a), libm::cos(a));
+                    drone(
+                        id.to_string(),
+                        vec![[s * r, c * r, ALT], [-s * 250.0, -c * 250.0, ALT]],
+                    )
+                })
+                .collect();
             scenario(
                 "CROSS4",
                 "A 4-way crossing, arrivals 1.5 s apart: each drone's swerve puts it in the next one's way (the domino effect).",
-                vec![arm(0, "north"), arm(1, "east"), arm(2, "south"), arm(3, "west")],
+                drones,
             )
         }
         "OVERTAKE" => {
-            let mut v = vec![DroneSpec {
-                route: slow_route([0.0, -300.0, ALT], [0.0, 500.0, ALT], 30.0),
-                ..drone("slow".into(), Vec::new())
-            }];
+            let mut v = vec![drone(
+                "slow".into(),
+                slow_route([0.0, -300.0, ALT], [0.0, 500.0, ALT], 30.0),
+            )];
             for k in 0..4 {
+                let f = k as f64;
+                // Their own ends, 30 m apart across the track, past the slow drone's.
                 v.push(DroneSpec {
-                    depart_s: 4.0 * k as f64,
+                    depart_s: 4.0 * f,
                     ..drone(
                         format!("fast{}", k + 1),
-                        // Their own ends, 30 m apart across the track, past the slow drone's.
                         vec![
-                            [0.0, -450.0 - 20.0 * k as f64, ALT],
-                            [-45.0 + 30.0 * k as f64, 650.0, ALT],
+                            [0.0, -450.0 - 20.0 * f, ALT],
+                            [-45.0 + 30.0 * f, 650.0, ALT],
                         ],
                     )
                 });
@@ -122,27 +185,6 @@ pub fn hard(name: &str) -> Option<Scenario> {
                 v,
             )
         }
-        "INTRUDER" => scenario(
-            "INTRUDER",
-            "A drone that does not avoid crosses the tracks of a cooperative pair flying side by side 30 m apart: the pair must take all the avoidance without pushing each other into it.",
-            vec![
-                drone("left".into(), vec![[-15.0, -250.0, ALT], [-15.0, 250.0, ALT]]),
-                drone("right".into(), vec![[15.0, -250.0, ALT], [15.0, 250.0, ALT]]),
-                DroneSpec {
-                    avoids: false,
-                    depart_s: 2.0,
-                    ..drone("intruder".into(), vec![[-230.0, 5.0, ALT], [230.0, 5.0, ALT]])
-                },
-            ],
-        ),
-        "CONVERGE" => scenario(
-            "CONVERGE",
-            "Two tracks crossing at 11 degrees: they close at 2 m/s, each sees the other far off its heading (only the omnidirectional floor pushes) and the closest approach is a long way ahead.",
-            vec![
-                drone("uav1".into(), vec![[-30.0, -300.0, ALT], [30.0, 300.0, ALT]]),
-                drone("uav2".into(), vec![[30.0, -300.0, ALT], [-30.0, 300.0, ALT]]),
-            ],
-        ),
         _ => return None,
     })
 }

@@ -92,6 +92,9 @@ mod tests {
             quantize(DVec3::new(3.7, -0.2, 40.9), 1.0),
             DVec3::new(3.0, -1.0, 40.0)
         );
-        assert_eq!(quantize(DVec3::new(3.7, -0.2, 40.9), 0.0), DVec3::new(3.7, -0.2, 40.9));
+        assert_eq!(
+            quantize(DVec3::new(3.7, -0.2, 40.9), 0.0),
+            DVec3::new(3.7, -0.2, 40.9)
+        );
     }
 }

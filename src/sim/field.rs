@@ -35,7 +35,11 @@ impl World {
     /// The field metrics so far. `baseline_conflicts`: the `none` run's conflicts, for DEP;
     /// `any_coop`: whether some drone cooperates (then only those count in the run's route
     /// figures, as only they count in the mission time).
-    pub(crate) fn field_metrics(&self, baseline_conflicts: Option<u64>, any_coop: bool) -> FieldMetrics {
+    pub(crate) fn field_metrics(
+        &self,
+        baseline_conflicts: Option<u64>,
+        any_coop: bool,
+    ) -> FieldMetrics {
         let dt = self.params.drone.physics_dt_s;
         let r = self.los.collision_distance();
         let radius = self.params.control.waypoint_radius;
@@ -56,9 +60,7 @@ impl World {
                     route_efficiency: efficiency(planned, d.path_length)
                         .filter(|_| done)
                         .map(round6),
-                    extra_distance_m: planned
-                        .filter(|_| done)
-                        .map(|p| round6(d.path_length - p)),
+                    extra_distance_m: planned.filter(|_| done).map(|p| round6(d.path_length - p)),
                 }
             })
             .collect();

@@ -46,7 +46,13 @@ mod tests {
         // Drone 1 flies east at 8 m/s, beaconing every 10 steps of 0.02 s.
         for k in 0..20u64 {
             let t = k * 10;
-            c.send(1, t, DVec3::new(8.0 * t as f64 * 0.02, 0.0, 40.0), 0.0, false);
+            c.send(
+                1,
+                t,
+                DVec3::new(8.0 * t as f64 * 0.02, 0.0, 40.0),
+                0.0,
+                false,
+            );
         }
         let o = [Obstacle {
             pos: DVec3::ZERO,
@@ -55,7 +61,11 @@ mod tests {
         }];
         let mut out = Vec::new();
         estimate(0, &o, &mut c, 190, 50, 0.02, &mut out);
-        assert!((out[0] - DVec3::new(8.0, 0.0, 0.0)).length() < 1e-9, "{}", out[0]);
+        assert!(
+            (out[0] - DVec3::new(8.0, 0.0, 0.0)).length() < 1e-9,
+            "{}",
+            out[0]
+        );
         // Only one beacon so far: unknown, zero.
         let mut c = Channel::new(2, &p, 1);
         c.send(1, 0, DVec3::ZERO, 0.0, false);

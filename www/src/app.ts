@@ -14,13 +14,8 @@ import { SeparationChart } from './charts';
 import { Sliders, scenarioButtons } from './controls';
 import { renderMetrics } from './metrics';
 import { STATE, STATUS, type ParamInfo, type Params, type ProtocolName, type Scenario, type ScenarioInfo } from './types';
-
-/** The pane titles, by protocol. */
-export const TITLES: Record<ProtocolName, string> = {
-  none: 'No avoidance',
-  ffp: 'FFP — omnidirectional',
-  dffp: 'D-FFP — directional',
-};
+import { SHORT, TITLES, drawsLobe } from './protocols';
+export { TITLES } from './protocols';
 
 /** The most drones the page flies (the URL and the N field are checked against it). */
 export const MAX_PAGE_DRONES = 1000;
@@ -102,7 +97,7 @@ export class App {
     for (const [n, b] of this.buttons) b.setAttribute('aria-pressed', String(n === s.name));
     byId('description').textContent = s.description;
     this.chart.reset(
-      this.lab.panes.map((p) => TITLES[p.protocol].split(' ')[0]!),
+      this.lab.panes.map((p) => SHORT[p.protocol]),
       getParam(this.params, 'metrics.collision_distance_m'),
     );
     this.requestBaseline();
@@ -110,6 +105,13 @@ export class App {
     this.updateMetrics(true);
     this.emit('loaded');
     return null;
+  }
+
+  /** Flies `next` in the panes (left to right), restarting the scenario at t = 0. */
+  setProtocols(next: ProtocolName[]): void {
+    const before = this.protocols;
+    this.protocols = next;
+    if (this.lab && this.load(this.lab.scenario) !== null) this.protocols = before;
   }
 
   /** New parameters, live in every pane; a bad set is refused with a message. */
@@ -138,11 +140,12 @@ export class App {
     const lab = this.lab;
     lab.baseline = null;
     this.pool
-      .call('baselineTime', { scenario: lab.scenario, params: this.params, seed: lab.seed })
+      .call('baseline', { scenario: lab.scenario, params: this.params, seed: lab.seed })
       .then(
         (v) => {
           if (gen !== this.generation || key !== this.baselineFor) return;
-          lab.baseline = v ?? null;
+          lab.baseline = v.time_s ?? null;
+          lab.baselineConflicts = Number(v.conflicts);
           this.updateMetrics(true);
           for (const w of this.baselineWaiters.splice(0)) w(lab.baseline);
         },
@@ -183,7 +186,7 @@ export class App {
       if (!c || !ctx) return;
       const dpr = c.width / Math.max(1, c.clientWidth);
       ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
-      drawPane(ctx, p, this.lab.scenario, this.views[k]!, this.params, p.protocol === 'dffp' ? this.field : null, this.opt, TITLES[p.protocol]);
+      drawPane(ctx, p, this.lab.scenario, this.views[k]!, this.params, drawsLobe(p.protocol) ? this.field : null, this.opt, TITLES[p.protocol]);
     });
     this.frames++;
     if (this.firstFrameAt === null) this.firstFrameAt = performance.now();

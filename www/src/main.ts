@@ -9,6 +9,7 @@ import { loadCore } from './core';
 import { wireDrag } from './drag';
 import { crash, errorText, showError, wireCrashScreen } from './errors';
 import { Fuzzer } from './fuzz';
+import { wirePickers } from './picker';
 import { wireTransport } from './transport';
 import { applyUrl, fuzzSeed } from './url';
 
@@ -27,6 +28,7 @@ async function main(): Promise<void> {
   const app = new App();
   const clock = new Clock(app);
   wireTransport(app, clock);
+  wirePickers(app);
   for (const [k, c] of app.canvases.entries()) wireDrag(app, c, k);
   applyUrl(app, clock, location.search);
   let fuzzer: Fuzzer | null = null;

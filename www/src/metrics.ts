@@ -1,11 +1,11 @@
 // The figures under each pane (time, overhead against the no-avoidance baseline, minimum
-// separation, possible collisions, status) and the line that compares the panes.
+// separation, possible collisions, status; then the field's: conflicts and losses of
+// separation now and in all, IPR, DEP, route efficiency) and the line that compares the panes.
 
 import { byId } from './dom';
 import type { Lab } from './sim';
+import { SHORT as NAMES } from './protocols';
 import type { RunReport } from './types';
-
-const NAMES = { none: 'No avoidance', ffp: 'FFP', dffp: 'D-FFP' } as const;
 
 function fmt(v: number | null | undefined, d = 2): string {
   return v === null || v === undefined || !Number.isFinite(v) ? '—' : v.toFixed(d);
@@ -30,7 +30,8 @@ export function renderMetrics(lab: Lab, safety: number): void {
       `<span><b>Overhead</b><span data-m="overhead">${over}</span> s</span>` +
       `<span><b>Min separation</b><span data-m="minsep" class="${min !== null && min < safety ? 'bad' : ''}">${fmt(min)}</span> m</span>` +
       `<span><b>Possible collisions</b><span data-m="collisions" class="${r.possible_collisions ? 'bad' : ''}">${r.possible_collisions}</span></span>` +
-      `<span><b>Status</b><span data-m="status">${finished ? 'finished' : timedOut ? 'time limit — not finished' : 'flying'}</span></span>`;
+      `<span><b>Status</b><span data-m="status">${finished ? 'finished' : timedOut ? 'time limit — not finished' : 'flying'}</span></span>` +
+      fieldMetrics(r, p.sim.liveCounts());
   });
   byId('compare').textContent = compareLine(lab.panes.map((p) => p.report!), lab.panes.map((p) => NAMES[p.protocol]), base);
 }
@@ -47,4 +48,19 @@ function compareLine(reports: RunReport[], names: string[], base: number | null)
         : `${names[1]} took ${(-saved).toFixed(2)} s longer than ${names[0]} here.`;
   }
   return line;
+}
+
+/** The field's metrics (README, "The field's metrics"), BlueSky-style: conflicts and losses of
+ * separation (LoS) now, then in all, the deepest intrusion, IPR, DEP and route efficiency. */
+function fieldMetrics(r: RunReport, live: Float64Array): string {
+  const [confNow = 0, losNow = 0] = live;
+  return (
+    `<span><b>Conflicts now / all</b><span data-m="conflicts">${confNow} / ${r.conflicts}</span></span>` +
+    `<span><b>LoS now / all</b><span data-m="los" class="${r.los_events ? 'bad' : ''}">${losNow} / ${r.los_events}</span></span>` +
+    `<span><b>LoS time</b><span data-m="lostime">${fmt(r.los_time_s)}</span> s</span>` +
+    `<span><b>Max intrusion</b><span data-m="intrusion">${fmt(r.max_intrusion)}</span></span>` +
+    `<span><b>IPR</b><span data-m="ipr">${fmt(r.ipr)}</span></span>` +
+    `<span><b>DEP</b><span data-m="dep">${fmt(r.dep)}</span></span>` +
+    `<span><b>Route efficiency</b><span data-m="efficiency">${fmt(r.route_efficiency, 3)}</span></span>`
+  );
 }

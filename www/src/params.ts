@@ -24,8 +24,9 @@ export function withParam(p: Params, path: string, v: number): Params {
   return copy;
 }
 
-/** What the no-avoidance baseline depends on: the control loop and the airframe (not the fields,
- * the beacons or the thresholds), so that moving a field slider does not fly it again. */
+/** What the no-avoidance baseline depends on: the control loop, the airframe, the metrics'
+ * thresholds (its conflicts) and the ArduSim-like model (not the fields or the beacons), so that
+ * moving a field slider does not fly it again. */
 export function baselineKey(p: Params): string {
-  return JSON.stringify([p.control, p.drone]);
+  return JSON.stringify([p.control, p.drone, p.metrics, p.ardusim]);
 }

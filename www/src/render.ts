@@ -4,6 +4,7 @@
 import type { Pane } from './sim';
 import { STATE, STATUS, type Params, type Scenario } from './types';
 import type { View } from './view';
+import { fieldSection } from './protocols';
 
 export const COLOURS = ['#1f77b4', '#d62728', '#2ca02c', '#9467bd', '#ff7f0e', '#17becf', '#e377c2', '#8c564b', '#bcbd22', '#7f7f7f'];
 
@@ -100,15 +101,15 @@ export function drawPane(
   for (let k = 0; k <= ny; k++) { const y = view.sy((gy0 + k) * g); ctx.moveTo(0, y); ctx.lineTo(W, y); }
   ctx.stroke();
 
-  const section = pane.protocol === 'ffp' ? 'ffp' : 'dffp';
-  const fr = params[section].fr_dist, alpha = params[section].alpha;
+  const section = fieldSection(pane.protocol);
+  const fr = section ? params[section].fr_dist : 0, alpha = section ? params[section].alpha : 0;
   const safety = params.metrics.collision_distance_m;
 
   const live = (i: number) => st[i * STATE.STRIDE + STATE.STATUS] !== STATUS.Landed;
   const avoids = (i: number) => st[i * STATE.STRIDE + STATE.AVOIDS] === 1;
 
   // Fields first, under everything else.
-  if (opt.fields) {
+  if (opt.fields && section !== null) {
     for (let i = 0; i < n; i++) {
       if (!live(i) || !avoids(i)) continue;
       const o = i * STATE.STRIDE;

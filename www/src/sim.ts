@@ -108,6 +108,8 @@ export class Lab {
   /** The no-avoidance mission time, s, once a worker has flown it (null while it flies, or
    * if even that run does not finish). */
   baseline: number | null = null;
+  /** Conflicts of the no-avoidance run (for the domino effect parameter), once flown. */
+  baselineConflicts: number | null = null;
   stepsDone = 0;
   /** The drone held by a pointer or the keyboard, if any, and where. */
   held: { index: number; x: number; y: number; z: number } | null = null;
@@ -196,7 +198,7 @@ export class Lab {
   }
 
   updateReports(): void {
-    for (const p of this.panes) p.report = p.sim.report(this.baseline ?? undefined) as RunReport;
+    for (const p of this.panes) p.report = p.sim.report(this.baseline ?? undefined, this.baselineConflicts ?? undefined) as RunReport;
   }
 
   free(): void {

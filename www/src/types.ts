@@ -7,7 +7,7 @@ import type { Params } from './generated/core';
 export type Vec3 = [number, number, number];
 
 /** The protocols a pane can fly. */
-export type ProtocolName = 'none' | 'ffp' | 'dffp';
+export type ProtocolName = 'none' | 'ffp' | 'dffp' | 'sdffp' | 'orca';
 
 /** A parameters object where every field may be left out (the core fills in the defaults). */
 export type PartialParams = { [K in keyof Params]?: Params[K] extends object ? Partial<Params[K]> : Params[K] };

@@ -1,9 +1,22 @@
-// The page's address: `?scenario=HO`, `?scenario=random&drones=25&seed=3`, `&speed=8`, `&fuzz`.
+// The page's address: `?scenario=HO`, `?scenario=random&drones=25&seed=3`, `&speed=8`,
+// `&protocols=dffp,sdffp` (left, right), `&fuzz`.
 // Bad values show a message naming the parameter, and the page loads CR90.
 
 import { MAX_PAGE_DRONES, type App } from './app';
 import { SPEEDS, type Clock } from './clock';
 import { errorText, showError } from './errors';
+import { PROTOCOLS } from './protocols';
+import type { ProtocolName } from './types';
+
+function protocols(q: URLSearchParams): ProtocolName[] | undefined {
+  const raw = q.get('protocols');
+  if (raw === null) return undefined;
+  const list = raw.split(',').map((s) => s.trim().toLowerCase());
+  if (list.length !== 2 || !list.every((p) => (PROTOCOLS as readonly string[]).includes(p))) {
+    throw new Error(`URL parameter protocols: must be two of ${PROTOCOLS.join(', ')}, comma-separated (got "${raw}")`);
+  }
+  return list as ProtocolName[];
+}
 
 function whole(q: URLSearchParams, key: string, lo: number, hi: number): number | undefined {
   const raw = q.get(key);
@@ -22,6 +35,8 @@ export function applyUrl(app: App, clock: Clock, search: string): void {
   try {
     const drones = whole(q, 'drones', 1, MAX_PAGE_DRONES);
     const seed = whole(q, 'seed', 0, Number.MAX_SAFE_INTEGER);
+    const ps = protocols(q);
+    if (ps) app.protocols = ps;
     const speed = q.get('speed');
     if (speed !== null) {
       const v = Number(speed);

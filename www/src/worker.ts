@@ -3,10 +3,12 @@
 // page, so the WASM is fetched and compiled once.
 
 import init, * as core from '../pkg/dffp.js';
+import type { Baseline } from './types';
 
 /** The operations a worker answers; each takes and returns plain JSON-like values. */
 export const OPS = {
-  baselineTime: (a: { scenario: unknown; params: unknown; seed: number }) => core.baselineTime(a.scenario, a.params, a.seed),
+  baselineTime: (a: { scenario: unknown; params: unknown; seed: number }) => (core.baseline(a.scenario, a.params, a.seed) as Baseline).time_s,
+  baseline: (a: { scenario: unknown; params: unknown; seed: number }) => core.baseline(a.scenario, a.params, a.seed) as Baseline,
   run: (a: { request: unknown }) => core.run(a.request),
 } as const;
 

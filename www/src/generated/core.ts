@@ -32,7 +32,19 @@ comms: CommsParams,
 /**
  * Thresholds used only for measuring, never for flying.
  */
-metrics: MetricsParams, };
+metrics: MetricsParams, 
+/**
+ * Our safe variant of D-FFP (protocol `sdffp`): what it adds to the `dffp` section's field.
+ */
+sdffp: SdffpParams, 
+/**
+ * The velocity-obstacle reference (protocol `orca`).
+ */
+orca: OrcaParams, 
+/**
+ * The optional ArduSim-like model (off by default).
+ */
+ardusim: ArduSimParams, };
 
 /**
  * FFP: gamma(d) = 1 inside `fr_dist`, falling as 1 - ((d - fr_dist)/alpha)^2 to 0 at fr_dist + alpha.
@@ -169,9 +181,110 @@ noise_sigma_m: number, };
  */
 export type MetricsParams = { 
 /**
- * Two airborne drones closer than this are a possible collision, m. 10 m: ArduSim's threshold.
+ * Two airborne drones closer than this are a possible collision (and a loss of separation),
+ * m. 10 m: ArduSim's threshold.
  */
-collision_distance_m: number, };
+collision_distance_m: number, 
+/**
+ * How far ahead a conflict is predicted, s: a pair whose straight-line extrapolation comes
+ * inside the collision distance within this time is in conflict. 30 s: a few times the
+ * 4 to 8 s two of these drones need to stop or swerve at 10 m/s (issue 10's setting;
+ * BlueSky's 300 s is for airliners).
+ */
+lookahead_s: number, 
+/**
+ * How often conflicts are detected, s: a multiple of the physics step. 1 s, BlueSky's
+ * `asas_dt`; the prediction looks 30 s ahead, so a finer interval changes little but costs.
+ */
+conflict_interval_s: number, };
+
+/**
+ * SD-FFP, our safe variant of D-FFP (protocol `sdffp`). It flies the `dffp` section's lobe
+ * (the thesis's law and defaults) and adds what is here; see `protocol::sdffp`.
+ */
+export type SdffpParams = { 
+/**
+ * Radius of the braking core for a pair that is not closing, m: inside it the obstacle
+ * pushes at full strength (20 m/s, twice the pull) whatever the lobes. 12 m: the 10 m
+ * collision distance and 2 m for the beacon noise.
+ */
+core_m: number, 
+/**
+ * What the drones fly before they react, s: the core grows by closing speed times this.
+ * 0.4 s: a control period and a beacon period.
+ */
+reaction_s: number, 
+/**
+ * Beyond the core's full-strength radius the push falls linearly to 0 over this, m. 10 m.
+ */
+core_falloff_m: number, 
+/**
+ * How far ahead conflicts are predicted, s (never past the drone's waypoint). 10 s: a
+ * drone at 10 m/s needs about 4 s to swerve 20 m within 2.5 m/s², so there is margin.
+ */
+horizon_s: number, 
+/**
+ * Protected radius of the predicted conflicts, m: a pair predicted to pass closer than this
+ * within the horizon gets D-FFP's field (all of it below half this miss) and the velocity
+ * change that moves its closest approach out to this. 20 m: twice the collision distance,
+ * for the beacon noise and the velocity estimate's error.
+ */
+protected_m: number, 
+/**
+ * The window over which each obstacle's velocity is estimated from its beacons, s (the
+ * difference of the beacon held now and the one held this long ago). 1 s: five beacons,
+ * so the 0.5 m noise gives about 0.7 m/s of error.
+ */
+velocity_window_s: number, };
+
+/**
+ * ORCA, the velocity-obstacle reference (protocol `orca`): horizontal ORCA (van den Berg et
+ * al. 2011, through the `dodgy_2d` crate) on the same beacons and airframe.
+ */
+export type OrcaParams = { 
+/**
+ * How far ahead a velocity must stay collision-free, s. 5 s: long enough that two drones
+ * closing at 20 m/s start to give way 100 m apart, short enough not to react to traffic
+ * that will have moved on.
+ */
+time_horizon_s: number, 
+/**
+ * Each drone's radius, m; two drones keep 2 × radius apart. 7.5 m: the 10 m collision
+ * distance plus 5 m for what ORCA does not model (2.5 m/s² of acceleration, 0.2 s of
+ * control period, 0.5 m of beacon noise).
+ */
+radius_m: number, 
+/**
+ * The window of the beacon velocity estimate, s, as `sdffp.velocity_window_s`. 1 s.
+ */
+velocity_window_s: number, };
+
+/**
+ * The ArduSim-like model, to test what explains FFP's gap to ArduSim's table 5.1. Off by
+ * default; each part can be switched off alone by setting it to 0.
+ */
+export type ArduSimParams = { 
+/**
+ * Whether the model below is on. false: the documented model.
+ */
+enabled: boolean, 
+/**
+ * Time constant of the velocity response, s: the airframe's acceleration is
+ * (command - velocity) / tau, still capped at `drone.accel_h`. 0.5 s = 1 / PSC_VELXY_P
+ * (ArduCopter's velocity-loop gain, 2.0 per second). 0: no lag.
+ */
+velocity_tau_s: number, 
+/**
+ * Beaconed coordinates are truncated to multiples of this, m. 1 m: ArduSim's magnetics
+ * protocol reads a beacon's x, y, z with `getInt` (Message.processLocation). 0: exact.
+ */
+beacon_quantum_m: number, 
+/**
+ * A drone knows its own position (to beacon it and to compute its field) only as often
+ * as this, s, rounded to the physics step. 0.25 s: ArduSim sets SR0_POSITION to 4 Hz
+ * (GPSEnableThread). 0: always.
+ */
+telemetry_period_s: number, };
 
 /**
  * One slider of the lab: a parameter's path, label, unit and sensible range.
@@ -314,6 +427,40 @@ min_separation_m: number | null,
  */
 possible_collisions: bigint, 
 /**
+ * Times a pair entered the collision distance (a loss of separation, LoS).
+ */
+los_events: bigint, 
+/**
+ * Pair-seconds inside the collision distance, s.
+ */
+los_time_s: number, 
+/**
+ * (R - d_min) / R over the LoS, 0 when there was none.
+ */
+max_intrusion: number, 
+/**
+ * Times a pair entered conflict: predicted, by straight lines, to come inside R within
+ * `metrics.lookahead_s`.
+ */
+conflicts: bigint, 
+/**
+ * Intrusion prevention rate, (conflicts - los_events) / conflicts; null with no conflict.
+ */
+ipr: number | null, 
+/**
+ * Domino effect parameter, conflicts / conflicts of the `none` run - 1; null when that
+ * run had none (or is not known).
+ */
+dep: number | null, 
+/**
+ * Mean over the mission's drones that finished of planned / flown path length.
+ */
+route_efficiency: number | null, 
+/**
+ * Sum over those drones of flown - planned path length, m.
+ */
+extra_distance_m: number | null, 
+/**
  * Per drone, in scenario order.
  */
 drones: Array<DroneReport>, };
@@ -337,7 +484,45 @@ path_length_m: number,
 /**
  * Its smallest distance to another airborne drone, m.
  */
-min_separation_m: number | null, };
+min_separation_m: number | null, 
+/**
+ * LoS entries of the pairs it is in.
+ */
+los_events: bigint, 
+/**
+ * Seconds in LoS, summed over the pairs it is in, s.
+ */
+los_time_s: number, 
+/**
+ * Its deepest intrusion, (R - d_min) / R, 0 when none.
+ */
+max_intrusion: number, 
+/**
+ * Conflict entries of the pairs it is in.
+ */
+conflicts: bigint, 
+/**
+ * Planned / flown path length; null if it did not finish.
+ */
+route_efficiency: number | null, 
+/**
+ * Flown - planned path length, m; null if it did not finish.
+ */
+extra_distance_m: number | null, };
+
+/**
+ * What the no-avoidance run of a scenario gives the others: its mission time (for the
+ * overhead) and its conflicts (for the domino effect parameter).
+ */
+export type Baseline = { 
+/**
+ * Mission time with protocol `none`, s; null if even that does not complete.
+ */
+time_s: number | null, 
+/**
+ * Conflict events with protocol `none`.
+ */
+conflicts: bigint, };
 
 /**
  * One D-FFP setting of the sweep.
@@ -401,6 +586,10 @@ min_separation_m: number | null,
  * Every mission completed and stayed at or above the collision distance.
  */
 safe: boolean, 
+/**
+ * Losses of separation over the missions (see `RunReport::los_events`).
+ */
+los_events: bigint, 
 /**
  * The runs, in [`SWEEP_MISSIONS`] order.
  */
