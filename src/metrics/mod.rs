@@ -36,7 +36,7 @@ pub(crate) fn sort_keys(v: &mut Vec<u64>, scratch: &mut Vec<u64>) {
                 *c += 1;
             }
         }
-        if count.iter().any(|&c| c == v.len()) {
+        if count.contains(&v.len()) {
             continue;
         }
         for b in 0..256 {

@@ -1,4 +1,4 @@
-//! Reading a parameters file: one map reader for every section, through [`Params::slot`], the
+//! Reading a parameters file: one map reader for every section, through `Params::slot`, the
 //! one table of dotted paths. It behaves as the derived readers did (every field optional, an
 //! unknown section or field an error at its own path, the same messages), and one copy of it
 //! replaces a serde visitor per section in the WebAssembly build.

@@ -5,7 +5,7 @@
 //! - the velocity response lags: acceleration (command - velocity) / tau, capped as before;
 //! - beaconed coordinates are truncated to whole metres (in `comms`);
 //! - a drone knows its own position from 4 Hz telemetry: it beacons and computes its field from
-//!   the last sample ([`Telemetry`]).
+//!   the last sample (`Telemetry`).
 
 use super::mission::{phase, Drone};
 use crate::params::Params;

@@ -2,7 +2,8 @@
 // A type or offset renamed in Rust changes this file, and `tsc` then points at every use.
 
 /**
- * All parameters of a run.
+ * All parameters of a run. Read by `read.rs` (one map reader over [`read::SECTIONS`] and
+ * `slot()`, instead of a derived visitor per section, which cost the page 13 KB).
  */
 export type Params = { 
 /**

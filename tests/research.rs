@@ -1,0 +1,273 @@
+//! Issue 10: the field's metrics worked by hand, SD-FFP's guarantees, ORCA's basic properties,
+//! D-FFP left as the thesis defines it, the ArduSim-like model off by default.
+#![cfg(not(target_arch = "wasm32"))]
+// Test code: a panic is how a test fails.
+#![allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::panic,
+    clippy::indexing_slicing
+)]
+
+use dffp::experiments::{self, compare};
+use dffp::scenario::{builtin, random, DroneSpec, Scenario};
+use dffp::sim::{run, RunReport};
+use dffp::{Params, Protocol};
+
+fn flown(name: &str, p: Protocol, seed: u64) -> RunReport {
+    run(&builtin(name).unwrap(), p, &Params::default(), seed).unwrap()
+}
+
+fn drone(id: &str, route: Vec<[f64; 3]>) -> DroneSpec {
+    DroneSpec {
+        id: id.into(),
+        route,
+        avoids: true,
+        depart_s: 0.0,
+        land: true,
+    }
+}
+
+fn scenario(drones: Vec<DroneSpec>, time_limit_s: f64) -> Scenario {
+    Scenario {
+        format: "dffp-scenario/1".into(),
+        name: "t".into(),
+        description: String::new(),
+        drones,
+        time_limit_s,
+    }
+}
+
+/// Asserts the SD-FFP guarantees on one run: every pair at or above 10 m, every drone done.
+fn safe(r: &RunReport, what: &str) {
+    assert!(r.completed, "{what}: not completed");
+    assert!(
+        r.drones.iter().all(|d| d.time_s.is_some()),
+        "{what}: a drone did not finish"
+    );
+    assert_eq!(r.los_events, 0, "{what}: {} LoS", r.los_events);
+    let m = r.min_separation_m.unwrap();
+    assert!(m >= 10.0, "{what}: {m} m");
+}
+
+#[test]
+fn metrics_by_hand_on_a_pass_at_5_m() {
+    // A drone hovers at the origin (it departs after the time limit); another flies north
+    // along x = 5 m at 10 m/s past it, with no avoidance. Inside 10 m while |y| < sqrt(10² - 5²)
+    // = 8.66 m: 17.32 m of track, 1.732 s at 10 m/s; one LoS event; the deepest intrusion is
+    // (10 - 5) / 10 = 0.5. One conflict (predicted, then flown into): IPR = (1 - 1) / 1 = 0.
+    let s = scenario(
+        vec![
+            DroneSpec {
+                depart_s: 1000.0,
+                ..drone("still", vec![[0.0, 0.0, 40.0], [0.0, 100.0, 40.0]])
+            },
+            drone("pass", vec![[5.0, -300.0, 40.0], [5.0, 300.0, 40.0]]),
+        ],
+        100.0,
+    );
+    let r = run(&s, Protocol::None, &Params::default(), 5).unwrap();
+    assert_eq!(r.los_events, 1);
+    assert!((r.los_time_s - 1.732).abs() < 0.03, "{}", r.los_time_s);
+    assert!((r.max_intrusion - 0.5).abs() < 0.002, "{}", r.max_intrusion);
+    assert_eq!(r.conflicts, 1);
+    assert_eq!(r.ipr, Some(0.0));
+    // The same run is its own baseline: DEP = 1 / 1 - 1 = 0.
+    assert_eq!(r.dep, Some(0.0));
+    // The passing drone flew its 600 m leg straight: planned 600 - 5 = 595 m, efficiency just
+    // under 1 (it is checked every 0.2 s, so it flies up to a metre into the 5 m sphere).
+    let d = &r.drones[1];
+    assert_eq!((d.los_events, d.conflicts), (1, 1));
+    let e = d.route_efficiency.unwrap();
+    assert!((0.995..=1.0).contains(&e), "{e}");
+    assert!((0.0..1.5).contains(&d.extra_distance_m.unwrap()));
+    // The hovering drone never finished: no efficiency, and the run is not completed.
+    assert_eq!(r.drones[0].route_efficiency, None);
+    assert!(!r.completed);
+}
+
+#[test]
+fn metrics_by_hand_on_two_passes_apart() {
+    // Two drones fly parallel tracks 30 m apart: never inside 10 m, never predicted to be.
+    let s = scenario(
+        vec![
+            drone("a", vec![[0.0, 0.0, 40.0], [0.0, 300.0, 40.0]]),
+            drone("b", vec![[30.0, 0.0, 40.0], [30.0, 300.0, 40.0]]),
+        ],
+        200.0,
+    );
+    let r = run(&s, Protocol::None, &Params::default(), 5).unwrap();
+    assert_eq!((r.los_events, r.conflicts), (0, 0));
+    assert_eq!((r.los_time_s, r.max_intrusion), (0.0, 0.0));
+    assert_eq!((r.ipr, r.dep), (None, None));
+}
+
+#[test]
+fn sdffp_keeps_10_m_in_the_named_cases() {
+    for name in ["CR90", "SD45", "OD45", "HO", "TO", "3D", "HOALT", "RING8"] {
+        for seed in 1..=5 {
+            safe(
+                &flown(name, Protocol::Sdffp, seed),
+                &format!("{name} seed {seed}"),
+            );
+        }
+    }
+}
+
+#[test]
+fn sdffp_keeps_10_m_in_random_10_and_25_over_30_seeds() {
+    let params = Params::default();
+    for n in [10, 25] {
+        for seed in 1..=30 {
+            let s = random::generate(n, seed).unwrap();
+            let mut w = dffp::World::new(&s, Protocol::Sdffp, &params, seed).unwrap();
+            w.run_to_end();
+            safe(&w.report(None), &format!("random {n} seed {seed}"));
+        }
+    }
+}
+
+/// The 50-drone set (about 3 s even unoptimised, so it runs with the others).
+#[test]
+fn sdffp_keeps_10_m_in_random_50_over_30_seeds() {
+    let params = Params::default();
+    for seed in 1..=30 {
+        let s = random::generate(50, seed).unwrap();
+        let mut w = dffp::World::new(&s, Protocol::Sdffp, &params, seed).unwrap();
+        w.run_to_end();
+        safe(&w.report(None), &format!("random 50 seed {seed}"));
+    }
+}
+
+#[test]
+fn sdffp_overhead_is_no_worse_than_dffp_on_the_five() {
+    let runs =
+        experiments::table_of(&Params::default(), 5, &[Protocol::Dffp, Protocol::Sdffp]).unwrap();
+    let mean = |p: &str| {
+        runs.iter()
+            .filter(|r| r.protocol == p)
+            .map(|r| r.overhead_s.unwrap())
+            .sum::<f64>()
+            / 5.0
+    };
+    let (d, s) = (mean("dffp"), mean("sdffp"));
+    assert!(s <= d, "sdffp {s} s against dffp {d} s");
+}
+
+#[test]
+fn sdffp_passes_the_exact_head_on_without_noise() {
+    // D-FFP collides here (tests/thesis.rs pins it); the predicted-conflict term escapes right.
+    let mut params = Params::default();
+    params.comms.noise_sigma_m = 0.0;
+    let r = run(&builtin("HO").unwrap(), Protocol::Sdffp, &params, 5).unwrap();
+    safe(&r, "HO without noise");
+}
+
+#[test]
+fn dffp_is_the_thesis_law_unchanged() {
+    // The figures of README's table 5.1 for D-FFP (seed 5): our additions must not move them.
+    for (name, over, min) in [("CR90", 4.6, 8.04), ("HO", 9.5, 7.1), ("TO", 14.0, 56.56)] {
+        let r = flown(name, Protocol::Dffp, 5);
+        assert!(
+            (r.overhead_s.unwrap() - over).abs() < 1e-6,
+            "{name}: {:?}",
+            r.overhead_s
+        );
+        assert!(
+            (r.min_separation_m.unwrap() - min).abs() < 0.005,
+            "{name}: {:?}",
+            r.min_separation_m
+        );
+    }
+}
+
+#[test]
+fn orca_head_on_passes_without_los() {
+    for seed in 1..=5 {
+        let r = flown("HO", Protocol::Orca, seed);
+        assert!(r.completed && r.los_events == 0, "seed {seed}: {r:?}");
+        assert!(r.min_separation_m.unwrap() >= 10.0);
+    }
+}
+
+#[test]
+fn orca_avoids_a_drone_that_does_not_cooperate() {
+    // A non-avoiding intruder crosses the ORCA drone's track at right angles, timed to meet
+    // it: with no avoidance they pass within a few metres; ORCA keeps 10 m on its own.
+    let s = scenario(
+        vec![
+            drone("orca", vec![[0.0, -250.0, 40.0], [0.0, 250.0, 40.0]]),
+            DroneSpec {
+                avoids: false,
+                ..drone("intruder", vec![[-250.0, 0.0, 40.0], [250.0, 0.0, 40.0]])
+            },
+        ],
+        200.0,
+    );
+    let none = run(&s, Protocol::None, &Params::default(), 5).unwrap();
+    assert!(
+        none.min_separation_m.unwrap() < 10.0,
+        "{:?}",
+        none.min_separation_m
+    );
+    let r = run(&s, Protocol::Orca, &Params::default(), 5).unwrap();
+    assert!(r.completed && r.los_events == 0, "{r:?}");
+    assert!(
+        r.min_separation_m.unwrap() >= 10.0,
+        "{:?}",
+        r.min_separation_m
+    );
+}
+
+#[test]
+fn ardusim_model_is_off_by_default_and_changes_ffp_when_on() {
+    let d = Params::default();
+    assert!(!d.ardusim.enabled);
+    let mut on = d.clone();
+    on.ardusim.enabled = true;
+    let s = builtin("CR90").unwrap();
+    let off = run(&s, Protocol::Ffp, &d, 5).unwrap();
+    let ard = run(&s, Protocol::Ffp, &on, 5).unwrap();
+    assert!(off.completed && ard.completed);
+    assert_ne!(off.min_separation_m, ard.min_separation_m);
+    // Each part alone also changes the run (the lag, the whole metres, the 4 Hz telemetry).
+    for part in ["velocity_tau_s", "beacon_quantum_m", "telemetry_period_s"] {
+        let mut only = on.clone();
+        for other in ["velocity_tau_s", "beacon_quantum_m", "telemetry_period_s"] {
+            if other != part {
+                only.set(&format!("ardusim.{other}"), 0.0).unwrap();
+            }
+        }
+        let r = run(&s, Protocol::Ffp, &only, 5).unwrap();
+        assert_ne!(r.min_separation_m, off.min_separation_m, "{part}");
+    }
+}
+
+#[test]
+fn compare_counts_what_the_runs_say() {
+    let cases = compare::parse_cases("HO,random10").unwrap();
+    let c = compare::compare(
+        &cases,
+        &[Protocol::Dffp, Protocol::Sdffp],
+        &Params::default(),
+        &[1, 2],
+        2,
+    )
+    .unwrap();
+    assert_eq!(c.cells.len(), 4);
+    assert_eq!(c.runs, 2 * 2 * 3);
+    let ho_dffp = &c.cells[0];
+    assert_eq!(
+        (ho_dffp.case.as_str(), ho_dffp.protocol.as_str()),
+        ("HO", "dffp")
+    );
+    let r1 = flown("HO", Protocol::Dffp, 1);
+    let r2 = flown("HO", Protocol::Dffp, 2);
+    assert_eq!(ho_dffp.los_events, r1.los_events + r2.los_events);
+    let worst = r1
+        .min_separation_m
+        .unwrap()
+        .min(r2.min_separation_m.unwrap());
+    assert_eq!(ho_dffp.min_separation_worst_m, Some(worst));
+    assert!(compare::text(&c).contains("random10"));
+}
