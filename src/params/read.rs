@@ -78,6 +78,7 @@ pub const SECTIONS: &[(&str, &[&str])] = &[
             "enabled",
             "velocity_tau_s",
             "beacon_quantum_m",
+            "silent_landing",
             "telemetry_period_s",
         ],
     ),
@@ -152,8 +153,14 @@ impl<'de> Visitor<'de> for Section<'_> {
             .map_or(&[][..], |(_, f)| *f);
         while let Some(k) = m.next_key_seed(Key(names))? {
             // The one switch among the numbers.
-            if self.name == "ardusim" && k == "enabled" {
-                self.params.ardusim.enabled = m.next_value::<bool>()?;
+            // The switches among the numbers.
+            let flag = match (self.name, k) {
+                ("ardusim", "enabled") => Some(&mut self.params.ardusim.enabled),
+                ("ardusim", "silent_landing") => Some(&mut self.params.ardusim.silent_landing),
+                _ => None,
+            };
+            if let Some(f) = flag {
+                *f = m.next_value::<bool>()?;
                 continue;
             }
             let v = m.next_value::<f64>()?;

@@ -90,6 +90,10 @@ pub struct ArduSimParams {
     /// Beaconed coordinates are truncated to multiples of this, m. 1 m: ArduSim's magnetics
     /// protocol reads a beacon's x, y, z with `getInt` (Message.processLocation). 0: exact.
     pub beacon_quantum_m: f64,
+    /// Whether a drone stops beaconing once its mission is done, as ArduSim's magnetics protocol
+    /// does (`communication.stopCommunication()` before `land()`): the others keep its last
+    /// beacon for the 5 s timeout and then forget it, while it is still descending. true.
+    pub silent_landing: bool,
     /// A drone knows its own position (to beacon it and to compute its field) only as often
     /// as this, s, rounded to the physics step. 0.25 s: ArduSim sets SR0_POSITION to 4 Hz
     /// (GPSEnableThread). 0: always.
@@ -102,6 +106,7 @@ impl Default for ArduSimParams {
             enabled: false,
             velocity_tau_s: 0.5,
             beacon_quantum_m: 1.0,
+            silent_landing: true,
             telemetry_period_s: 0.25,
         }
     }

@@ -5,7 +5,9 @@
 //! - the velocity response lags: acceleration (command - velocity) / tau, capped as before;
 //! - beaconed coordinates are truncated to whole metres (in `comms`);
 //! - a drone knows its own position from 4 Hz telemetry: it beacons and computes its field from
-//!   the last sample (`Telemetry`).
+//!   the last sample (`Telemetry`);
+//! - a drone stops beaconing when its mission is done (in `World::step`), so the others forget
+//!   it 5 s later while it is still coming down.
 
 use super::mission::{phase, Drone};
 use crate::params::Params;

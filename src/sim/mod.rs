@@ -221,8 +221,11 @@ impl World {
         if let Some(tel) = &mut self.telemetry {
             tel.sample(&self.drones, t);
         }
+        let silent = self.params.ardusim.enabled && self.params.ardusim.silent_landing;
         for (i, d) in self.drones.iter().enumerate() {
-            if Drone::due(d.beacon_phase, t, bt) {
+            // The ArduSim-like model: no beacon once the mission is done.
+            let quiet = silent && d.finished_tick.is_some();
+            if Drone::due(d.beacon_phase, t, bt) && !quiet {
                 let landed = d.status == Status::Landed;
                 let pos = self
                     .telemetry
