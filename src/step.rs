@@ -3,7 +3,7 @@
 
 use crate::error::{finite, parse_json, Error, Result};
 use crate::params::Params;
-use crate::protocol::{control_step, Obstacle, Ownship, Protocol, VirtualLimits};
+use crate::protocol::{control_step_with, Motion, Obstacle, Ownship, Protocol, VirtualLimits};
 use glam::DVec3;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
@@ -26,6 +26,8 @@ struct StepInput {
 struct SelfInput {
     pos: [f64; 3],
     heading: f64,
+    /// Its velocity, m/s (read by sdffp and orca; at rest when absent).
+    vel: Option<[f64; 3]>,
     virtual_floor: Option<f64>,
     virtual_ceiling: Option<f64>,
 }
@@ -35,6 +37,9 @@ struct SelfInput {
 struct OtherInput {
     pos: [f64; 3],
     heading: f64,
+    /// Its velocity as estimated from its beacons, m/s (read by sdffp and orca; hovering when
+    /// absent).
+    vel: Option<[f64; 3]>,
 }
 
 /// The answer to one step, m/s and rad.
@@ -99,20 +104,33 @@ pub fn step_json(line: &str) -> Result<StepOutput> {
     }
     let target = point("target", input.target)?;
     let mut others = Vec::with_capacity(input.others.len());
+    let mut vels = Vec::with_capacity(input.others.len());
     for (i, o) in input.others.iter().enumerate() {
         others.push(Obstacle {
             pos: point(&format!("others[{i}].pos"), o.pos)?,
             heading: finite(&format!("others[{i}].heading"), o.heading)?,
             index: i + 1,
         });
+        vels.push(match o.vel {
+            Some(v) => point(&format!("others[{i}].vel"), v)?,
+            None => DVec3::ZERO,
+        });
     }
+    let own_vel = match input.own.vel {
+        Some(v) => point("self.vel", v)?,
+        None => DVec3::ZERO,
+    };
     let own = Ownship {
         pos,
         heading: crate::protocol::wrap_angle(heading),
         index: 0,
         limits,
     };
-    let c = control_step(protocol, &own, target, &others, &params);
+    let motion = Motion {
+        own_vel,
+        obstacle_vel: &vels,
+    };
+    let c = control_step_with(protocol, &own, target, &others, &motion, &params);
     let out = StepOutput {
         attraction: arr(c.attraction),
         repulsion: arr(c.repulsion),
@@ -149,6 +167,29 @@ mod tests {
         assert!((out.repulsion[1] + 20.0).abs() < 1e-12);
         assert!((out.command[1] + 10.0).abs() < 1e-12);
         assert_eq!((out.virtual_floor, out.virtual_ceiling), (30.0, 50.0));
+    }
+
+    #[test]
+    fn worked_sdffp_crossing() {
+        // README, SD-FFP's worked step: a 90-degree crossing on a collision course, 60 m each
+        // from the crossing point at 10 m/s. D-FFP's field gives 0.755 x 0.2 x 20 = 3.02 m/s
+        // along the line of sight; the closest approach (6 s ahead, miss 0) adds 20 / 6 =
+        // 3.33 m/s to the right (east); the command is (5.47, 7.87) m/s.
+        let out = step_json(
+            r#"{"protocol": "sdffp", "self": {"pos": [0, -60, 40], "heading": 0, "vel": [0, 10, 0]},
+                "target": [0, 300, 40], "others": [{"pos": [-60, 0, 40], "heading": 1.5707963267948966, "vel": [10, 0, 0]}]}"#,
+        )
+        .unwrap();
+        let g = 1.0 - ((60.0f64 * 2f64.sqrt() - 70.0) / 30.0).powi(2);
+        let field = g * 0.2 * 20.0 / 2f64.sqrt();
+        let want = [field + 20.0 / 6.0, 10.0 - field];
+        assert!(
+            (out.command[0] - want[0]).abs() < 1e-9,
+            "{:?} {want:?}",
+            out.command
+        );
+        assert!((out.command[1] - want[1]).abs() < 1e-9, "{:?}", out.command);
+        assert!((out.command[0] - 5.465).abs() < 0.01 && (out.command[1] - 7.868).abs() < 0.01);
     }
 
     #[test]

@@ -14,14 +14,22 @@ test('a minute of fuzzing leaves a live page with the CLI numbers', async ({ pag
   });
   expect(stats!.actions).toBeGreaterThan(3000);
   expect(problems).toEqual([]);
-  // What a reader sees (innerText), not hidden templates: a NaN there is a NaN shown.
-  // biome-ignore lint/performance/useDomNodeTextContent: the visible text is the point
-  const text = await page.evaluate(() => document.body.innerText);
+  // What a reader sees (innerText), not hidden templates: a NaN there is a NaN shown. The error
+  // banner is left out: it quotes what the fuzzer typed ("got \"NaN\"").
+  const text = await page.evaluate(() => {
+    const banner = document.getElementById('error');
+    // biome-ignore lint/performance/useDomNodeTextContent: the visible text is the point
+    const all = document.body.innerText;
+    // biome-ignore lint/performance/useDomNodeTextContent: the visible text is the point
+    return banner && !banner.hidden ? all.replace(banner.innerText, '') : all;
+  });
   for (const bad of ['NaN', 'undefined', 'Infinity']) expect(text, `"${bad}" on the page`).not.toContain(bad);
   await expect(page.locator('#crash')).toBeHidden();
 
-  // Back to the thesis's parameters and seed 5: Play moves the clock...
+  // Back to the thesis's parameters, FFP | D-FFP and seed 5: Play moves the clock...
   await page.getByRole('button', { name: 'Thesis defaults' }).click();
+  await page.getByLabel('Protocol of the left pane').selectOption('ffp');
+  await page.getByLabel('Protocol of the right pane').selectOption('dffp');
   await page.evaluate(() => window.dffp.lab.load('CR90', { seed: 5 }));
   await page.evaluate(() => window.dffp.lab.play());
   const t0 = await page.evaluate(() => window.dffp.lab.time());
