@@ -282,8 +282,7 @@ pub fn control_step_with(
         }
         Protocol::Sdffp => {
             limits = dffp::update_limits(own.limits, own.pos.z, target.z, &p.dffp);
-            let own = Ownship { limits, ..*own };
-            return sdffp::control(&own, target, attraction, obstacles, motion, p);
+            sdffp::repulsion(&Ownship { limits, ..*own }, target, obstacles, motion, p)
         }
         Protocol::Orca => return orca::control(own, attraction, obstacles, motion, p),
     };

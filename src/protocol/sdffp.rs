@@ -22,9 +22,7 @@
 //! but one that reads velocities (see the README for what each cure buys and what did not work).
 
 use super::dffp::{self, z_reduction};
-use super::{
-    clamp_speed, escape_direction, unit_or, yaw_command, Control, Motion, Obstacle, Ownship,
-};
+use super::{escape_direction, unit_or, Motion, Obstacle, Ownship};
 use crate::params::Params;
 use glam::DVec3;
 
@@ -93,15 +91,16 @@ pub fn gate(miss: f64, p: &crate::params::SdffpParams) -> f64 {
     ((p.protected_m - miss) / (p.protected_m / 2.0)).clamp(0.0, 1.0)
 }
 
-/// One SD-FFP control step.
-pub fn control(
+/// The total SD-FFP repulsion, m/s: D-FFP's field gated by the predicted conflicts and raised
+/// to the braking core, times repulsion_gain * max_speed, plus the conflicts' resolutions.
+/// `own.limits` must already be this step's virtual limits (`dffp::update_limits`).
+pub fn repulsion(
     own: &Ownship,
     target: DVec3,
-    attraction: DVec3,
     obstacles: &[Obstacle],
     motion: &Motion,
     p: &Params,
-) -> Control {
+) -> DVec3 {
     let sp = &p.sdffp;
     let reduction = z_reduction(own.pos.z, target.z, own.limits);
     // The prediction looks no further than the waypoint: the drone stops there.
@@ -129,15 +128,7 @@ pub fn control(
         }
         resolution += predicted(t, m, escape, p);
     }
-    let repulsion = field * (p.control.repulsion_gain * p.control.max_speed) + resolution;
-    let command = clamp_speed(attraction + repulsion, p.control.max_speed);
-    Control {
-        attraction,
-        repulsion,
-        command,
-        yaw: yaw_command(command, own.heading),
-        limits: own.limits,
-    }
+    field * (p.control.repulsion_gain * p.control.max_speed) + resolution
 }
 
 #[cfg(test)]
@@ -217,7 +208,6 @@ mod tests {
             pos: DVec3::new(40.0, 0.0, 40.0),
             ..o
         };
-        let c = control(&own, target, a, &[far], &motion, &p);
-        assert_eq!(c.repulsion, DVec3::ZERO);
+        assert_eq!(repulsion(&own, target, &[far], &motion, &p), DVec3::ZERO);
     }
 }

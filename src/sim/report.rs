@@ -31,8 +31,7 @@ impl World {
             (Some(m), Some(b)) => Some(round6(m - b)),
             _ => None,
         };
-        let field = self.field_metrics(baseline.map(|b| b.conflicts), any_coop);
-        RunReport {
+        let mut r = RunReport {
             scenario: self.scenario.name.clone(),
             protocol: self.protocol.name().to_string(),
             seed: self.seed,
@@ -42,34 +41,31 @@ impl World {
             overhead_s,
             min_separation_m: self.separation.min().map(round6),
             possible_collisions: self.separation.collisions() as u64,
-            los_events: field.los_events,
-            los_time_s: field.los_time_s,
-            max_intrusion: field.max_intrusion,
-            conflicts: field.conflicts,
-            ipr: field.ipr,
-            dep: field.dep,
-            route_efficiency: field.route_efficiency,
-            extra_distance_m: field.extra_distance_m,
+            // The field's metrics are filled in below (`field.rs`).
+            los_events: 0,
+            los_time_s: 0.0,
+            max_intrusion: 0.0,
+            conflicts: 0,
+            ipr: None,
+            dep: None,
+            route_efficiency: None,
+            extra_distance_m: None,
             drones: self
                 .drones
                 .iter()
                 .zip(&self.scenario.drones)
-                .zip(field.drones)
                 .enumerate()
-                .map(|(i, ((d, spec), f))| DroneReport {
+                .map(|(i, (d, spec))| DroneReport {
                     id: spec.id.clone(),
                     time_s: d.finished_tick.map(|t| round6(t as f64 * dt)),
                     path_length_m: round6(d.path_length),
                     min_separation_m: self.separation.of(i).map(round6),
-                    los_events: f.los_events,
-                    los_time_s: f.los_time_s,
-                    max_intrusion: f.max_intrusion,
-                    conflicts: f.conflicts,
-                    route_efficiency: f.route_efficiency,
-                    extra_distance_m: f.extra_distance_m,
+                    ..DroneReport::default()
                 })
                 .collect(),
-        }
+        };
+        self.add_field_metrics(&mut r, baseline.map(|b| b.conflicts), any_coop);
+        r
     }
 }
 
@@ -133,7 +129,7 @@ pub struct RunReport {
 }
 
 /// One drone's figures.
-#[derive(Debug, Clone, PartialEq, Serialize, TS)]
+#[derive(Debug, Clone, Default, PartialEq, Serialize, TS)]
 pub struct DroneReport {
     /// Drone id.
     pub id: String,
