@@ -485,6 +485,10 @@ pub fn slider_params() -> Vec<ParamInfo> {
             5.0,
             0.1,
         ),
+        row("sdffp.core_m", "SD-FFP core radius", "m", 0.0, 50.0, 0.5),
+        row("sdffp.protected_m", "SD-FFP protected radius", "m", 0.0, 60.0, 0.5),
+        row("orca.time_horizon_s", "ORCA time horizon", "s", 0.5, 20.0, 0.5),
+        row("orca.radius_m", "ORCA radius", "m", 1.0, 30.0, 0.5),
         row("comms.loss", "Packet loss", "", 0.0, 1.0, 0.01),
         row("comms.noise_sigma_m", "Position noise", "m", 0.0, 5.0, 0.1),
     ]
