@@ -191,17 +191,12 @@ mod tests {
             index: 1,
         };
         let target = DVec3::new(0.0, 300.0, 40.0);
-        let a = super::super::attraction(own.pos, target, &p);
         let motion = Motion {
             own_vel: DVec3::new(0.0, 10.0, 0.0),
             obstacle_vel: &[],
         };
-        let c = control(&own, target, a, &[o], &motion, &p);
-        assert!(
-            (c.repulsion - DVec3::new(-20.0, 0.0, 0.0)).length() < 1e-9,
-            "{}",
-            c.repulsion
-        );
+        let r = repulsion(&own, target, &[o], &motion, &p);
+        assert!((r - DVec3::new(-20.0, 0.0, 0.0)).length() < 1e-9, "{r}");
         // 40 m east instead: outside the core (12 + 10 m of falloff), no conflict: nothing,
         // where D-FFP would push with its 4 m/s floor.
         let far = Obstacle {

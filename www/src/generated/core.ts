@@ -281,6 +281,12 @@ velocity_tau_s: number,
  */
 beacon_quantum_m: number, 
 /**
+ * Whether a drone stops beaconing once its mission is done, as ArduSim's magnetics protocol
+ * does (`communication.stopCommunication()` before `land()`): the others keep its last
+ * beacon for the 5 s timeout and then forget it, while it is still descending. true.
+ */
+silent_landing: boolean, 
+/**
  * A drone knows its own position (to beacon it and to compute its field) only as often
  * as this, s, rounded to the physics step. 0.25 s: ArduSim sets SR0_POSITION to 4 Hz
  * (GPSEnableThread). 0: always.
