@@ -13,14 +13,9 @@ import { Pool, Cancelled } from './workers';
 import { SeparationChart } from './charts';
 import { Sliders, scenarioButtons } from './controls';
 import { renderMetrics } from './metrics';
-import { STATE, STATUS, type ParamInfo, type Params, type ProtocolName, type Scenario, type ScenarioInfo } from './types';
-
-/** The pane titles, by protocol. */
-export const TITLES: Record<ProtocolName, string> = {
-  none: 'No avoidance',
-  ffp: 'FFP — omnidirectional',
-  dffp: 'D-FFP — directional',
-};
+import { STATE, STATUS, type Baseline, type ParamInfo, type Params, type ProtocolName, type Scenario, type ScenarioInfo } from './types';
+import { SHORT, TITLES, drawsLobe } from './protocols';
+export { TITLES } from './protocols';
 
 /** The most drones the page flies (the URL and the N field are checked against it). */
 export const MAX_PAGE_DRONES = 1000;
@@ -111,7 +106,7 @@ export class App {
     for (const [n, b] of this.buttons) b.setAttribute('aria-pressed', String(n === s.name));
     byId('description').textContent = s.description;
     this.chart.reset(
-      this.lab.panes.map((p) => TITLES[p.protocol].split(' ')[0]!),
+      this.lab.panes.map((p) => SHORT[p.protocol]),
       getParam(this.params, 'metrics.collision_distance_m'),
     );
     this.requestBaseline();
@@ -119,6 +114,13 @@ export class App {
     this.updateMetrics(true);
     this.emit('loaded');
     return null;
+  }
+
+  /** Flies `next` in the panes (left to right), restarting the scenario at t = 0. */
+  setProtocols(next: ProtocolName[]): void {
+    const before = this.protocols;
+    this.protocols = next;
+    if (this.lab && this.load(this.lab.scenario) !== null) this.protocols = before;
   }
 
   /** New parameters, live in every pane; a bad set is refused with a message. */
@@ -151,23 +153,21 @@ export class App {
     const gen = this.generation;
     const lab = this.lab;
     const params = this.params;
-    const landed = (v: number | null) => {
+    const landed = (v: Baseline) => {
       this.baselineBusy = false;
       if (gen !== this.generation) return this.requestBaselineAgain();
       if (baselineKey(this.params) !== key) return this.requestBaselineAgain();
-      lab.baseline = v;
+      lab.baseline = v.time_s ?? null;
+      lab.baselineConflicts = Number(v.conflicts);
       this.updateMetrics(true);
       for (const w of this.baselineWaiters.splice(0)) w(lab.baseline);
     };
-    this.baselines.call('baselineTime', { scenario: lab.scenario, params, seed: lab.seed }).then(
-      (v) => landed(v ?? null),
-      (e) => {
-        // Cancelled by a load, which has already started the new lab's own flight.
-        if (e instanceof Cancelled) return;
-        this.baselineBusy = false;
-        showError(`baseline: ${errorText(e)}`);
-      },
-    );
+    this.baselines.call('baseline', { scenario: lab.scenario, params, seed: lab.seed }).then(landed, (e) => {
+      // Cancelled by a load, which has already started the new lab's own flight.
+      if (e instanceof Cancelled) return;
+      this.baselineBusy = false;
+      showError(`baseline: ${errorText(e)}`);
+    });
   }
 
   /** A flight for the current lab and parameters, after one for older ones landed. */
@@ -207,7 +207,7 @@ export class App {
       if (!c || !ctx) return;
       const dpr = c.width / Math.max(1, c.clientWidth);
       ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
-      drawPane(ctx, p, this.lab.scenario, this.views[k]!, this.params, p.protocol === 'dffp' ? this.field : null, this.opt, TITLES[p.protocol]);
+      drawPane(ctx, p, this.lab.scenario, this.views[k]!, this.params, drawsLobe(p.protocol) ? this.field : null, this.opt, TITLES[p.protocol]);
     });
     this.frames++;
     if (this.firstFrameAt === null) this.firstFrameAt = performance.now();
