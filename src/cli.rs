@@ -95,6 +95,26 @@ enum Cmd {
     },
     /// One control step per JSON line on stdin, one JSON line out (see the README).
     Step,
+    /// One drone's control step at a given time, taken apart: the lab's step inspector.
+    Inspect {
+        /// A built-in name, `random`, or a .json / .kml file.
+        #[arg(long)]
+        scenario: String,
+        /// none, ffp or dffp.
+        #[arg(long, default_value = "dffp")]
+        protocol: String,
+        /// Drones, for `--scenario random`.
+        #[arg(long)]
+        drones: Option<usize>,
+        /// Simulated time, s (rounded to the 0.02 s physics step), flown unattended.
+        #[arg(long)]
+        time: f64,
+        /// The drone: its id or its index from 0.
+        #[arg(long)]
+        drone: String,
+        #[command(flatten)]
+        common: Common,
+    },
     /// Speed: steps per second and real-time factor for 2 to 1000 drones, and the sweep's time.
     Bench {
         /// Print JSON.
@@ -234,6 +254,33 @@ fn cmd_sweep(c: &Common, csv: &Option<String>, top: usize) -> Result<()> {
         json(&result)
     } else {
         text::sweep(&result, top, params.metrics.collision_distance_m)
+    });
+    Ok(())
+}
+
+fn cmd_inspect(
+    spec: &str,
+    protocol: &str,
+    drones: Option<usize>,
+    time: f64,
+    drone: &str,
+    c: &Common,
+) -> Result<()> {
+    let seed = parse_seed(&c.seed)?;
+    let r = resolve_run(
+        &source(spec)?,
+        protocol,
+        Some(load_params(&c.params)?),
+        Some(seed),
+        drones,
+    )?;
+    let got = sim::inspect::inspect_at(&r.scenario, r.protocol, &r.params, r.seed, time, drone)?;
+    out(&match (&got, c.json) {
+        (_, true) => json(&got),
+        (Some(i), false) => i.to_text(),
+        (None, false) => format!(
+            "{drone} has no control step to show at {time} s (waiting to depart, landing, or done)"
+        ),
     });
     Ok(())
 }
@@ -403,6 +450,14 @@ pub fn main() -> ExitCode {
         Cmd::Random { common } => cmd_random(common),
         Cmd::Sweep { common, csv, top } => cmd_sweep(common, csv, *top),
         Cmd::Step => cmd_step(),
+        Cmd::Inspect {
+            scenario,
+            protocol,
+            drones,
+            time,
+            drone,
+            common,
+        } => cmd_inspect(scenario, protocol, *drones, *time, drone, common),
         Cmd::Bench { json, seconds } => cmd_bench(*json, *seconds),
     };
     match r {

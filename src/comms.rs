@@ -36,6 +36,10 @@ pub struct Channel {
     sigma: f64,
     latency_ticks: u64,
     timeout_ticks: u64,
+    /// Beacons are kept this much past their timeout, so that what a drone heard at its last
+    /// control step can be rebuilt (one control period). Changes no result: a timed-out beacon
+    /// is never heard.
+    replay_ticks: u64,
 }
 
 impl Channel {
@@ -50,6 +54,7 @@ impl Channel {
             sigma: p.comms.noise_sigma_m,
             latency_ticks: p.latency_ticks(),
             timeout_ticks: (p.comms.timeout_s / p.drone.physics_dt_s).round() as u64,
+            replay_ticks: p.control_ticks(),
         }
     }
 
@@ -59,6 +64,7 @@ impl Channel {
         self.sigma = p.comms.noise_sigma_m;
         self.latency_ticks = p.latency_ticks();
         self.timeout_ticks = (p.comms.timeout_s / p.drone.physics_dt_s).round() as u64;
+        self.replay_ticks = p.control_ticks();
     }
 
     /// Whether packets can be lost at all (when not, the newest delivered beacon is always heard).
@@ -74,10 +80,7 @@ impl Channel {
         let seq = *next;
         *next += 1;
         let pos = if self.sigma > 0.0 {
-            let rng = self.noise.at(sender as u64, seq);
-            let (a, b) = gaussian_pair(rng);
-            let (c, _) = gaussian_pair(rng);
-            pos + DVec3::new(a, b, c) * self.sigma
+            pos + self.noise_of(sender, seq)
         } else {
             pos
         };
@@ -91,15 +94,35 @@ impl Channel {
             heading,
             landed,
         });
-        // Drop what no receiver can use any more.
+        // Drop what no receiver can use any more, nor the step inspector rebuild (it looks back
+        // at most `replay_ticks` to a drone's last control step).
         while let Some(front) = h.front() {
             let arrival = front.sent_tick + self.latency_ticks;
-            if h.len() > 1 && arrival <= tick && tick - arrival > self.timeout_ticks {
+            let keep = self.timeout_ticks + self.replay_ticks;
+            if h.len() > 1 && arrival <= tick && tick - arrival > keep {
                 h.pop_front();
             } else {
                 break;
             }
         }
+    }
+
+    /// The noise added to beacon `seq` of `sender`, m: a keyed draw, so it can be drawn again
+    /// (the step inspector shows it) and it does not depend on what else was drawn.
+    pub fn noise_of(&mut self, sender: usize, seq: u64) -> DVec3 {
+        if self.sigma <= 0.0 {
+            return DVec3::ZERO;
+        }
+        let rng = self.noise.at(sender as u64, seq);
+        let (a, b) = gaussian_pair(rng);
+        let (c, _) = gaussian_pair(rng);
+        DVec3::new(a, b, c) * self.sigma
+    }
+
+    /// How far back, in physics steps, what a receiver heard can still be rebuilt exactly
+    /// ([`Channel::heard`] at an earlier tick): one control period.
+    pub fn replay_ticks(&self) -> u64 {
+        self.replay_ticks
     }
 
     /// The beacons `sender` has sent that some receiver may still use, oldest first.

@@ -19,6 +19,7 @@ pub mod comms;
 pub mod drone;
 pub mod error;
 pub mod experiments;
+pub mod layout;
 pub mod metrics;
 pub mod params;
 pub mod protocol;

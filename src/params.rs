@@ -359,12 +359,14 @@ impl Params {
     }
 
     /// Applies `dffp step`'s flat overrides (`fr_dist`, `alpha`, `dir_factor`, `dir_ratio`,
-    /// `max_speed`, `t_dist`, `repulsion_gain`, `waypoint_radius`, `floor_min`, `ceiling_max`):
-    /// the field radii go to the section of the protocol being stepped.
+    /// `max_speed`, `t_dist`, `repulsion_gain`, `waypoint_radius`, `floor_min`, `ceiling_max`,
+    /// `limit_margin`, `altitude_band`): the field radii go to the section of the protocol being
+    /// stepped.
     pub fn apply_flat(&mut self, protocol_section: &str, key: &str, value: f64) -> Result<()> {
         let path = match key {
             "fr_dist" | "alpha" => format!("{protocol_section}.{key}"),
-            "dir_factor" | "dir_ratio" | "floor_min" | "ceiling_max" => format!("dffp.{key}"),
+            "dir_factor" | "dir_ratio" | "floor_min" | "ceiling_max" | "limit_margin"
+            | "altitude_band" => format!("dffp.{key}"),
             "max_speed" | "t_dist" | "repulsion_gain" | "waypoint_radius" => {
                 format!("control.{key}")
             }

@@ -3,42 +3,151 @@
 
 use crate::error::{finite, parse_json, Error, Result};
 use crate::params::Params;
-use crate::protocol::{control_step, Obstacle, Ownship, Protocol, VirtualLimits};
+use crate::protocol::{control_step, Control, Obstacle, Ownship, Protocol, VirtualLimits};
 use glam::DVec3;
 use serde::{Deserialize, Serialize};
-use std::collections::BTreeMap;
+use ts_rs::TS;
 
-#[derive(Deserialize)]
+/// One line of `dffp step`'s input: everything one control step depends on.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, TS)]
 #[serde(deny_unknown_fields)]
-struct StepInput {
-    protocol: String,
+pub struct StepInput {
+    /// `none`, `ffp` or `dffp`.
+    pub protocol: String,
+    /// Parameters by flat name (`fr_dist`, `alpha`, `dir_factor`, ...; see [`flat_params`]);
+    /// the rest keep their defaults.
     #[serde(default)]
-    params: BTreeMap<String, f64>,
+    #[ts(type = "Record<string, number>")]
+    pub params: FlatParams,
+    /// The deciding drone.
     #[serde(rename = "self")]
-    own: SelfInput,
-    target: [f64; 3],
+    pub own: SelfInput,
+    /// The waypoint it flies to, m.
+    pub target: [f64; 3],
+    /// What it has heard of the others.
     #[serde(default)]
-    others: Vec<OtherInput>,
+    pub others: Vec<OtherInput>,
 }
 
-#[derive(Deserialize)]
+/// The deciding drone in a [`StepInput`].
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, TS)]
 #[serde(deny_unknown_fields)]
-struct SelfInput {
-    pos: [f64; 3],
-    heading: f64,
-    virtual_floor: Option<f64>,
-    virtual_ceiling: Option<f64>,
+pub struct SelfInput {
+    /// Position, m.
+    pub pos: [f64; 3],
+    /// Compass heading, rad.
+    pub heading: f64,
+    /// D-FFP's virtual floor before the step, m (floor_min when absent).
+    #[serde(default)]
+    pub virtual_floor: Option<f64>,
+    /// D-FFP's virtual ceiling before the step, m (ceiling_max when absent).
+    #[serde(default)]
+    pub virtual_ceiling: Option<f64>,
 }
 
-#[derive(Deserialize)]
+/// One obstacle heard, in a [`StepInput`].
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, TS)]
 #[serde(deny_unknown_fields)]
-struct OtherInput {
-    pos: [f64; 3],
-    heading: f64,
+pub struct OtherInput {
+    /// Beaconed position, m.
+    pub pos: [f64; 3],
+    /// Beaconed heading, rad.
+    pub heading: f64,
+}
+
+/// `dffp step`'s parameters: a JSON object of flat names and numbers, kept in the order given
+/// (a plain list, not a map: the page only writes them, and a map's code would cost the
+/// WebAssembly more than the list).
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct FlatParams(pub Vec<(String, f64)>);
+
+impl Serialize for FlatParams {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> std::result::Result<S::Ok, S::Error> {
+        use serde::ser::SerializeMap;
+        let mut m = s.serialize_map(Some(self.0.len()))?;
+        for (k, v) in &self.0 {
+            m.serialize_entry(k, v)?;
+        }
+        m.end()
+    }
+}
+
+impl<'de> Deserialize<'de> for FlatParams {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> std::result::Result<Self, D::Error> {
+        struct Entries;
+        impl<'de> serde::de::Visitor<'de> for Entries {
+            type Value = FlatParams;
+            fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+                f.write_str("an object of parameter names and numbers")
+            }
+            fn visit_map<A: serde::de::MapAccess<'de>>(
+                self,
+                mut map: A,
+            ) -> std::result::Result<FlatParams, A::Error> {
+                let mut v = Vec::new();
+                while let Some(entry) = map.next_entry::<String, f64>()? {
+                    v.push(entry);
+                }
+                Ok(FlatParams(v))
+            }
+        }
+        d.deserialize_map(Entries)
+    }
+}
+
+/// Every flat parameter name `dffp step` reads, in the order the lab lists them.
+pub const FLAT_NAMES: [&str; 11] = [
+    "fr_dist",
+    "alpha",
+    "dir_factor",
+    "dir_ratio",
+    "floor_min",
+    "ceiling_max",
+    "limit_margin",
+    "altitude_band",
+    "max_speed",
+    "t_dist",
+    "repulsion_gain",
+];
+
+/// The values in `p` of [`FLAT_NAMES`], in that order, each where a step of `protocol` depends
+/// on it: `fr_dist` and `alpha` are the protocol's own, the lobe and limits only D-FFP's.
+pub fn flat_values(protocol: Protocol, p: &Params) -> [Option<f64>; 11] {
+    let (c, d) = (&p.control, &p.dffp);
+    let dffp = |v: f64| (protocol == Protocol::Dffp).then_some(v);
+    let (fr_dist, alpha) = match protocol {
+        Protocol::None => (None, None),
+        Protocol::Ffp => (Some(p.ffp.fr_dist), Some(p.ffp.alpha)),
+        Protocol::Dffp => (Some(d.fr_dist), Some(d.alpha)),
+    };
+    [
+        fr_dist,
+        alpha,
+        dffp(d.dir_factor),
+        dffp(d.dir_ratio),
+        dffp(d.floor_min),
+        dffp(d.ceiling_max),
+        dffp(d.limit_margin),
+        dffp(d.altitude_band),
+        Some(c.max_speed),
+        Some(c.t_dist),
+        Some(c.repulsion_gain),
+    ]
+}
+
+/// The flat parameters a step of `protocol` depends on, with their values in `p`.
+pub fn flat_params(protocol: Protocol, p: &Params) -> FlatParams {
+    FlatParams(
+        FLAT_NAMES
+            .iter()
+            .zip(flat_values(protocol, p))
+            .filter_map(|(k, v)| v.map(|v| (k.to_string(), v)))
+            .collect(),
+    )
 }
 
 /// The answer to one step, m/s and rad.
-#[derive(Debug, Serialize, PartialEq)]
+#[derive(Debug, Clone, Serialize, PartialEq, TS)]
 pub struct StepOutput {
     /// Attraction toward the target.
     pub attraction: [f64; 3],
@@ -75,9 +184,28 @@ fn arr(v: DVec3) -> [f64; 3] {
     v.to_array()
 }
 
+impl StepOutput {
+    /// The output of a computed step.
+    pub fn of(c: &Control) -> StepOutput {
+        StepOutput {
+            attraction: arr(c.attraction),
+            repulsion: arr(c.repulsion),
+            command: arr(c.command),
+            yaw: c.yaw,
+            virtual_floor: c.limits.floor,
+            virtual_ceiling: c.limits.ceiling,
+        }
+    }
+}
+
 /// Computes one step from one JSON line.
 pub fn step_json(line: &str) -> Result<StepOutput> {
     let input: StepInput = parse_json(line)?;
+    run_step(&input)
+}
+
+/// Computes one step from its input, checked as `dffp step` checks a line.
+pub fn run_step(input: &StepInput) -> Result<StepOutput> {
     let protocol = Protocol::parse(&input.protocol)?;
     let mut params = Params::default();
     let section = if protocol == Protocol::Ffp {
@@ -85,7 +213,7 @@ pub fn step_json(line: &str) -> Result<StepOutput> {
     } else {
         "dffp"
     };
-    for (k, v) in &input.params {
+    for (k, v) in &input.params.0 {
         params.apply_flat(section, k, *v)?;
     }
     let pos = point("self.pos", input.own.pos)?;
@@ -112,15 +240,7 @@ pub fn step_json(line: &str) -> Result<StepOutput> {
         index: 0,
         limits,
     };
-    let c = control_step(protocol, &own, target, &others, &params);
-    let out = StepOutput {
-        attraction: arr(c.attraction),
-        repulsion: arr(c.repulsion),
-        command: arr(c.command),
-        yaw: c.yaw,
-        virtual_floor: c.limits.floor,
-        virtual_ceiling: c.limits.ceiling,
-    };
+    let out = StepOutput::of(&control_step(protocol, &own, target, &others, &params));
     let finite_out = out
         .attraction
         .iter()

@@ -10,6 +10,7 @@
 use crate::error::{parse_json, Error};
 use crate::params::{slider_params, Params};
 use crate::protocol::dffp::iso_line;
+use crate::protocol::explain::law_curves;
 use crate::request::{parse_request, resolve_run};
 use crate::scenario::builtin::catalog;
 use crate::scenario::kml::Placemark;
@@ -17,7 +18,8 @@ use crate::scenario::source::{
     from_json_file, from_kml_placemarks, resolve, seed_from_f64, ScenarioSource,
 };
 use crate::scenario::Scenario;
-use crate::sim::{baseline_time, World};
+use crate::sim::baseline_time;
+use crate::sim::timeline::Timeline;
 use serde::de::DeserializeOwned;
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
@@ -168,6 +170,15 @@ pub fn iso_line_js(level: f64, params: JsValue, samples: u32) -> Result<Vec<f64>
         .collect())
 }
 
+/// The law's curves for the plots: D-FFP's lobe F(theta) and both gamma(d), sampled by the
+/// core's own functions (`samples` points each, at most 2048), as a flat record (`LAW` in the
+/// generated types).
+#[wasm_bindgen(js_name = lawCurves)]
+pub fn law_curves_js(params: JsValue, samples: u32) -> Result<Vec<f64>, JsError> {
+    let p = params_from(params)?;
+    Ok(law_curves(&p, samples.clamp(8, 2048) as usize))
+}
+
 /// `dffp run --json` in the browser: the same object, the same numbers.
 #[wasm_bindgen]
 pub fn run(request: JsValue) -> Result<JsValue, JsError> {
@@ -188,12 +199,24 @@ pub fn baseline_time_js(
     baseline_time(&s, &p, seed).map_err(js_err)
 }
 
-/// A live simulation for one pane.
+/// A live simulation for one pane, recorded (step back, scrub, key moments).
 #[wasm_bindgen]
 #[derive(Debug)]
 pub struct Sim {
-    world: World,
+    run: Timeline,
     buf: Vec<f64>,
+}
+
+fn tick_from(v: f64) -> Result<u64, JsError> {
+    // 9e15 is below 2^53: every whole number up to it is exact.
+    if (0.0..=9.0e15).contains(&v) && v.fract() == 0.0 {
+        Ok(v as u64)
+    } else {
+        Err(js_err(Error::field(
+            "tick",
+            format!("must be a whole number of physics steps from 0 (got {v})"),
+        )))
+    }
 }
 
 #[wasm_bindgen]
@@ -211,9 +234,9 @@ impl Sim {
         let params = params_from(params)?;
         let seed = seed_from(Some(seed))?;
         let r = resolve_run(&source, protocol, Some(params), seed, None).map_err(js_err)?;
-        let world = World::new(&r.scenario, r.protocol, &r.params, r.seed).map_err(js_err)?;
+        let run = Timeline::new(&r.scenario, r.protocol, &r.params, r.seed).map_err(js_err)?;
         let mut sim = Sim {
-            world,
+            run,
             buf: Vec::new(),
         };
         sim.refresh();
@@ -223,22 +246,50 @@ impl Sim {
     /// Advances `n` physics steps (0.02 s each by default), stopping at the end of the run.
     pub fn step(&mut self, n: u32) {
         for _ in 0..n {
-            if self.world.done() {
+            if self.run.world().done() {
                 break;
             }
-            self.world.step();
+            self.run.step();
         }
     }
 
     /// Advances `n` physics steps even past the end (a drag after the mission ended).
     #[wasm_bindgen(js_name = stepAlways)]
     pub fn step_always(&mut self, n: u32) {
-        self.world.advance(u64::from(n));
+        for _ in 0..n {
+            self.run.step();
+        }
+    }
+
+    /// Goes to physics step `tick` of the recorded run (replaying it; past the furthest step
+    /// recorded, the run goes on until then or its end). Returns the step reached.
+    pub fn seek(&mut self, tick: f64) -> Result<f64, JsError> {
+        Ok(self.run.seek(tick_from(tick)?) as f64)
+    }
+
+    /// Physics steps taken.
+    pub fn tick(&self) -> f64 {
+        self.run.world().tick() as f64
+    }
+
+    /// The furthest physics step recorded (the time slider's end).
+    pub fn horizon(&self) -> f64 {
+        self.run.horizon() as f64
+    }
+
+    /// Drone `i`'s last control step taken apart, as a flat record (`INSPECT_HEAD`, then
+    /// `INSPECT_ROW` per obstacle, in the generated types; www/src/inspect.ts rebuilds the
+    /// `Inspection` object), or an empty array when it has none to show.
+    pub fn inspect(&mut self, i: u32) -> Result<Vec<f64>, JsError> {
+        self.run
+            .world_mut()
+            .inspect_flat(i as usize)
+            .map_err(js_err)
     }
 
     /// Writes the state of every drone into the buffer at [`Sim::state_ptr`].
     pub fn refresh(&mut self) {
-        self.world.write_state(&mut self.buf);
+        self.run.world().write_state(&mut self.buf);
     }
 
     /// Where the state buffer starts in WASM memory (bytes); valid until the next call into the core.
@@ -261,54 +312,54 @@ impl Sim {
 
     /// Simulated time, s.
     pub fn time(&self) -> f64 {
-        self.world.time_s()
+        self.run.world().time_s()
     }
 
     /// The physics step, s.
     pub fn dt(&self) -> f64 {
-        self.world.params().drone.physics_dt_s
+        self.run.world().params().drone.physics_dt_s
     }
 
     /// Every drone is down or hovering at its end, or the time limit passed.
     pub fn done(&self) -> bool {
-        self.world.done()
+        self.run.world().done()
     }
 
     #[wasm_bindgen(js_name = droneCount)]
     pub fn drone_count(&self) -> u32 {
-        self.world.drones().len() as u32
+        self.run.world().drones().len() as u32
     }
 
     /// The scenario object being flown.
     pub fn scenario(&self) -> JsValue {
-        to_js(self.world.scenario())
+        to_js(self.run.world().scenario())
     }
 
     /// Holds drone `i` at (x, y) m, at its altitude (the drag in the plan view).
     pub fn hold(&mut self, i: u32, x: f64, y: f64) -> Result<(), JsError> {
-        self.world.hold(i as usize, x, y).map_err(js_err)
+        self.run.hold(i as usize, x, y).map_err(js_err)
     }
 
     /// Holds drone `i` at (x, y, z) m (the drag in the side view sets the altitude too).
     #[wasm_bindgen(js_name = holdAt)]
     pub fn hold_at(&mut self, i: u32, x: f64, y: f64, z: f64) -> Result<(), JsError> {
-        self.world.hold_at(i as usize, x, y, z).map_err(js_err)
+        self.run.hold_at(i as usize, x, y, z).map_err(js_err)
     }
 
     /// Lets go of drone `i`.
     pub fn release(&mut self, i: u32) {
-        self.world.release(i as usize);
+        self.run.release(i as usize);
     }
 
     /// New parameters, live.
     #[wasm_bindgen(js_name = setParams)]
     pub fn set_params(&mut self, params: JsValue) -> Result<(), JsError> {
         let p = params_from(params)?;
-        self.world.set_params(&p).map_err(js_err)
+        self.run.set_params(&p).map_err(js_err)
     }
 
     /// The run's report so far (as `dffp run --json`), with the given baseline time.
     pub fn report(&self, baseline: Option<f64>) -> JsValue {
-        to_js(&self.world.report(baseline))
+        to_js(&self.run.world().report(baseline))
     }
 }

@@ -15,9 +15,13 @@ use dffp::params::{
     CommsParams, ControlParams, DffpParams, DroneParams, FfpParams, MetricsParams, ParamInfo,
     Params,
 };
+use dffp::protocol::explain::{Catch, Explanation, ObstacleTerm};
+use dffp::protocol::VirtualLimits;
 use dffp::scenario::builtin::ScenarioInfo;
 use dffp::scenario::{DroneSpec, Scenario};
+use dffp::sim::inspect::{HeardBeacon, Inspection};
 use dffp::sim::{frame, DroneReport, RunReport, Status};
+use dffp::step::{OtherInput, SelfInput, StepInput, StepOutput};
 use std::path::Path;
 use ts_rs::{Config, TS};
 
@@ -56,6 +60,18 @@ fn generated() -> String {
         decl::<SweepGrid>(&cfg),
         decl::<SweepRow>(&cfg),
         decl::<SweepResult>(&cfg),
+        decl::<Status>(&cfg),
+        decl::<dffp::Protocol>(&cfg),
+        decl::<Inspection>(&cfg),
+        decl::<HeardBeacon>(&cfg),
+        decl::<StepInput>(&cfg),
+        decl::<SelfInput>(&cfg),
+        decl::<OtherInput>(&cfg),
+        decl::<StepOutput>(&cfg),
+        decl::<Explanation>(&cfg),
+        decl::<ObstacleTerm>(&cfg),
+        decl::<Catch>(&cfg),
+        decl::<VirtualLimits>(&cfg),
     ]);
     let mut state = String::from(
         "/** Offsets into the per-frame state, `STATE.STRIDE` numbers per drone (src/sim/frame.rs). */\nexport const STATE = {\n",
@@ -66,6 +82,49 @@ fn generated() -> String {
     }
     state.push_str("} as const;");
     parts.push(state);
+    for (name, doc, fields, stride) in [
+        (
+            "INSPECT_HEAD",
+            "The head of an inspected step's flat record (src/sim/inspect.rs `head`); `INSPECT_ROW.STRIDE` numbers per obstacle follow.",
+            dffp::sim::inspect::head::FIELDS,
+            dffp::sim::inspect::head::STRIDE,
+        ),
+        (
+            "INSPECT_ROW",
+            "One obstacle row of an inspected step's flat record (src/sim/inspect.rs `row`).",
+            dffp::sim::inspect::row::FIELDS,
+            dffp::sim::inspect::row::STRIDE,
+        ),
+        (
+            "LAW",
+            "The head of the law's curves' flat record (src/protocol/explain.rs `law_layout`); five curves of `N` samples follow: theta, dffp_f, distance, ffp_gamma, dffp_gamma.",
+            dffp::protocol::explain::law_layout::FIELDS,
+            dffp::protocol::explain::law_layout::STRIDE,
+        ),
+    ] {
+        let mut t = format!("/** {doc} */\nexport const {name} = {{\n  STRIDE: {stride},\n");
+        for (field, at) in fields {
+            t.push_str(&format!("  {field}: {at},\n"));
+        }
+        t.push_str("} as const;");
+        parts.push(t);
+    }
+    parts.push(format!(
+        "/** Absent values in the flat records (src/layout.rs). */\nexport const NONE = {};",
+        dffp::layout::NONE
+    ));
+    parts.push(format!(
+        "/** `dffp step`'s flat parameter names, in the order of `INSPECT_HEAD.PARAMS` (src/step.rs). */\nexport const FLAT_NAMES = [{}] as const;",
+        dffp::step::FLAT_NAMES.map(|n| format!("'{n}'")).join(", ")
+    ));
+    parts.push(format!(
+        "/** The protocols by code, as `INSPECT_HEAD.PROTOCOL` gives it (`Protocol::ALL`). */\nexport const PROTOCOLS = [{}] as const;",
+        dffp::Protocol::ALL.map(|p| format!("'{}'", p.name())).join(", ")
+    ));
+    parts.push(format!(
+        "/** What caught an obstacle, by code, as `INSPECT_ROW.CATCH` gives it (`Catch::ALL`). */\nexport const CATCHES = [{}] as const;",
+        Catch::ALL.map(|c| format!("'{}'", c.name())).join(", ")
+    ));
     let mut status =
         String::from("/** The status codes in `STATE.STATUS` (src/sim/mission.rs). */\nexport const STATUS = {\n");
     for s in Status::ALL {

@@ -48,11 +48,20 @@ pub fn strength(
     }
     let f1 = directional_factor(self_heading, d, p);
     let f2 = directional_factor(o_heading, -d, p);
-    g * f1.max(f2)
+    combine(g, f1, f2)
+}
+
+/// The strength from its parts: gamma * max(F1, F2), exactly 0 where gamma is.
+pub fn combine(gamma: f64, f1: f64, f2: f64) -> f64 {
+    if gamma == 0.0 {
+        0.0
+    } else {
+        gamma * f1.max(f2)
+    }
 }
 
 /// The virtual floor and ceiling, m above ground: D-FFP never pushes a drone through them.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, ts_rs::TS)]
 pub struct VirtualLimits {
     /// Virtual floor, m.
     pub floor: f64,
@@ -117,19 +126,29 @@ pub fn repulsion(own: &Ownship, target_z: f64, obstacles: &[Obstacle], p: &Param
     let mut total = DVec3::ZERO;
     for o in obstacles {
         let s = strength(own.pos, own.heading, o.pos, o.heading, &p.dffp);
-        if s == 0.0 {
-            continue;
+        if let Some(r) = push(own, reduction, o, s) {
+            total += r;
         }
-        let mut r = unit_or(
-            own.pos - o.pos,
-            escape_direction(own.heading, own.index, o.index),
-        ) * s;
-        if let Some(k) = reduction {
-            r.z *= k;
-        }
-        total += r;
     }
     total * (p.control.repulsion_gain * p.control.max_speed)
+}
+
+/// One obstacle's D-FFP push before the gain (dimensionless, at most 1 long), given its
+/// [`strength`] `s`: unit(self - o) * s, its z multiplied by `reduction` when there is one, or
+/// `None` when `s` is zero. [`repulsion`] sums exactly these, in order, then applies the gain;
+/// the lab's step inspector (`protocol::explain`) shows them one by one.
+pub fn push(own: &Ownship, reduction: Option<f64>, o: &Obstacle, s: f64) -> Option<DVec3> {
+    if s == 0.0 {
+        return None;
+    }
+    let mut r = unit_or(
+        own.pos - o.pos,
+        escape_direction(own.heading, own.index, o.index),
+    ) * s;
+    if let Some(k) = reduction {
+        r.z *= k;
+    }
+    Some(r)
 }
 
 /// One iso-line of a drone's own field, gamma(d) * F(theta) = `level`, in the horizontal plane

@@ -8,19 +8,28 @@ use glam::DVec3;
 /// The total FFP repulsion, m/s: for each obstacle at 3-D distance d,
 /// unit((self - obstacle) with z = 0) * gamma(d) * repulsion_gain * max_speed. Never vertical.
 pub fn repulsion(own: &Ownship, obstacles: &[Obstacle], p: &Params) -> DVec3 {
-    let scale = p.control.repulsion_gain * p.control.max_speed;
     let mut total = DVec3::ZERO;
     for o in obstacles {
-        let away = own.pos - o.pos;
-        let g = gamma(away.length(), p.ffp.fr_dist, p.ffp.alpha);
-        if g == 0.0 {
-            continue;
+        if let Some(push) = term(own, o, p) {
+            total += push;
         }
-        let flat = DVec3::new(away.x, away.y, 0.0);
-        let dir = unit_or(flat, escape_direction(own.heading, own.index, o.index));
-        total += dir * (g * scale);
     }
     total
+}
+
+/// One obstacle's FFP push, m/s: unit((self - o) with z = 0) * gamma(d) * repulsion_gain *
+/// max_speed, or `None` beyond the field (gamma = 0). [`repulsion`] sums exactly these, in order,
+/// and the lab's step inspector (`protocol::explain`) shows them one by one.
+pub fn term(own: &Ownship, o: &Obstacle, p: &Params) -> Option<DVec3> {
+    let scale = p.control.repulsion_gain * p.control.max_speed;
+    let away = own.pos - o.pos;
+    let g = gamma(away.length(), p.ffp.fr_dist, p.ffp.alpha);
+    if g == 0.0 {
+        return None;
+    }
+    let flat = DVec3::new(away.x, away.y, 0.0);
+    let dir = unit_or(flat, escape_direction(own.heading, own.index, o.index));
+    Some(dir * (g * scale))
 }
 
 #[cfg(test)]

@@ -3,8 +3,10 @@
 //! - [`ffp`]: the omnidirectional Force Field Protocol (horizontal-only repulsion).
 //! - [`dffp`]: the Directional Force Field Protocol; its lobe is [`dffp::lobe`].
 //! - `none`: attraction only, the baseline for the time overhead.
+//! - [`explain`]: one control step taken apart term by term, for the lab's step inspector.
 
 pub mod dffp;
+pub mod explain;
 pub mod ffp;
 
 use crate::error::{Error, Result};
@@ -16,7 +18,7 @@ use std::f64::consts::PI;
 pub use dffp::VirtualLimits;
 
 /// Which avoidance law a cooperating drone flies.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize, ts_rs::TS)]
 #[serde(rename_all = "lowercase")]
 pub enum Protocol {
     /// Attraction only: the no-avoidance baseline.
@@ -28,7 +30,7 @@ pub enum Protocol {
 }
 
 impl Protocol {
-    /// All three, in the order the tables print them.
+    /// All three, in the order the tables print them (and their codes in the lab's flat records).
     pub const ALL: [Protocol; 3] = [Protocol::None, Protocol::Ffp, Protocol::Dffp];
 
     /// The name used on the command line and in JSON: `none`, `ffp`, `dffp`.
@@ -153,12 +155,19 @@ pub fn unit_or(v: DVec3, fallback: DVec3) -> DVec3 {
     }
 }
 
+/// The attraction's slow-down factor at `dist` m from the waypoint: 1 from t_dist on, 0.5 inside.
+pub fn beta(dist: f64, p: &Params) -> f64 {
+    if dist >= p.control.t_dist {
+        1.0
+    } else {
+        0.5
+    }
+}
+
 /// attraction = unit(target - pos) * max_speed * beta, beta = 1 beyond t_dist and 0.5 inside.
 pub fn attraction(pos: DVec3, target: DVec3, p: &Params) -> DVec3 {
     let to = target - pos;
-    let dist = to.length();
-    let beta = if dist >= p.control.t_dist { 1.0 } else { 0.5 };
-    unit_or(to, DVec3::ZERO) * (p.control.max_speed * beta)
+    unit_or(to, DVec3::ZERO) * (p.control.max_speed * beta(to.length(), p))
 }
 
 /// `v` rescaled to `max` if it is longer.

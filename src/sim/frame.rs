@@ -3,19 +3,11 @@
 //! generated types, so a change here that the front end does not follow breaks `tsc`.
 
 use super::World;
+use crate::layout::layout;
 use glam::DVec3;
 
-macro_rules! layout {
-    (stride = $stride:expr; $($(#[$doc:meta])* $name:ident = $at:expr;)*) => {
-        $($(#[$doc])* pub const $name: usize = $at;)*
-        /// Values per drone.
-        pub const STRIDE: usize = $stride;
-        /// Every offset by name, for the generated TypeScript.
-        pub const FIELDS: &[(&str, usize)] = &[$((stringify!($name), $at)),*];
-    };
-}
-
 layout! {
+    /// Values per drone.
     stride = 25;
     /// Position x, y, z (m).
     X = 0;

@@ -3,7 +3,7 @@
 
 use crate::drone::Multicopter;
 use crate::params::{DroneParams, Params};
-use crate::protocol::{Control, VirtualLimits};
+use crate::protocol::{Control, Ownship, Protocol, VirtualLimits};
 use crate::scenario::DroneSpec;
 use glam::DVec3;
 use serde::Serialize;
@@ -77,9 +77,25 @@ pub struct Drone {
     pub path_length: f64,
     /// Held by the user at this position (the lab's drag); it hovers there and keeps beaconing.
     pub held: Option<DVec3>,
+    /// The inputs of its last control step, so the step inspector can take it apart.
+    pub last_step: Option<StepRecord>,
     pub(crate) control_phase: u64,
     pub(crate) beacon_phase: u64,
     pub(crate) depart_tick: u64,
+}
+
+/// What one control step started from: enough, with the beacons the channel still holds, to
+/// compute it again term by term ([`super::World::inspect`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StepRecord {
+    /// The physics step it was taken at.
+    pub tick: u64,
+    /// The law it ran (`None` for a drone that does not avoid).
+    pub protocol: Protocol,
+    /// The drone as it knew itself, with the virtual limits before the step.
+    pub own: Ownship,
+    /// The waypoint it flew to, m.
+    pub target: DVec3,
 }
 
 /// A route point as a vector.
@@ -123,6 +139,7 @@ impl Drone {
             finished_tick: None,
             path_length: 0.0,
             held: None,
+            last_step: None,
             control_phase: phase(i, n, ct),
             beacon_phase: phase(i, n, bt),
             depart_tick,

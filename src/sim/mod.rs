@@ -7,13 +7,16 @@
 //!
 //! One home per job: [`mission`] (the per-drone state machine), `neighbours` (which beacons a
 //! drone looks at), [`drag`] (the lab's hold and release), [`frame`] (the flat per-frame state
-//! the browser reads), [`report`] (the figures of a run).
+//! the browser reads), [`report`] (the figures of a run), [`inspect`] (one drone's last control
+//! step taken apart), [`timeline`] (the run recorded: step back, scrub, key moments).
 
 pub mod drag;
 pub mod frame;
+pub mod inspect;
 pub mod mission;
 pub(crate) mod neighbours;
 pub mod report;
+pub mod timeline;
 
 use crate::comms::Channel;
 use crate::error::{Error, Result};
@@ -24,7 +27,7 @@ use crate::scenario::Scenario;
 use mission::phase;
 use neighbours::BeaconIndex;
 
-pub use mission::{Drone, Status};
+pub use mission::{Drone, Status, StepRecord};
 pub use report::{baseline_time, round6, run, run_with_baseline, DroneReport, RunReport};
 
 /// A running simulation.
@@ -240,6 +243,12 @@ impl World {
         if let Some(d) = self.drones.get_mut(i) {
             d.limits = c.limits;
             d.control = c;
+            d.last_step = Some(StepRecord {
+                tick: self.tick,
+                protocol,
+                own,
+                target,
+            });
         }
     }
 

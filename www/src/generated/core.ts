@@ -427,6 +427,337 @@ safe_settings: number,
  */
 ranked: Array<SweepRow>, };
 
+/**
+ * Where a drone is in its mission. The number is its code in the per-frame state
+ * ([`super::frame::STATUS`]); the front end reads the codes from the generated types.
+ */
+export type Status = "waiting" | "flying" | "landing" | "landed" | "hovering";
+
+/**
+ * Which avoidance law a cooperating drone flies.
+ */
+export type Protocol = "none" | "ffp" | "dffp";
+
+/**
+ * One drone's last control step, every number, and the `dffp step` line that reproduces it.
+ */
+export type Inspection = { 
+/**
+ * The drone's order in the scenario.
+ */
+drone: number, 
+/**
+ * Its id.
+ */
+id: string, 
+/**
+ * Its mission status now.
+ */
+status: Status, 
+/**
+ * Whether the user holds it now (a held drone takes no control step).
+ */
+held: boolean, 
+/**
+ * The physics step the control step was taken at.
+ */
+tick: number, 
+/**
+ * ... in s of simulated time.
+ */
+time_s: number, 
+/**
+ * The step's input, exactly as `dffp step` reads a line.
+ */
+input: StepInput, 
+/**
+ * What `dffp step` answers to it: the command the drone flies.
+ */
+output: StepOutput, 
+/**
+ * Every intermediate number of the step.
+ */
+explanation: Explanation, 
+/**
+ * The beacon behind each row of `explanation.obstacles`, in the same order.
+ */
+beacons: Array<HeardBeacon>, 
+/**
+ * Drones it had heard of that were beyond the field's reach (they push exactly nothing).
+ */
+heard_beyond: number, };
+
+/**
+ * What a drone knew of one obstacle: the beacon behind an inspector row.
+ */
+export type HeardBeacon = { 
+/**
+ * The sender's order in the scenario.
+ */
+index: number, 
+/**
+ * The sender's id.
+ */
+id: string, 
+/**
+ * How old the beacon was at the step, s (sent to used).
+ */
+age_s: number, 
+/**
+ * The noise it carried: heard position minus the sender's true position when it sent it, m.
+ */
+noise: [number, number, number], };
+
+/**
+ * One line of `dffp step`'s input: everything one control step depends on.
+ */
+export type StepInput = { 
+/**
+ * `none`, `ffp` or `dffp`.
+ */
+protocol: string, 
+/**
+ * Parameters by flat name (`fr_dist`, `alpha`, `dir_factor`, ...; see [`flat_params`]);
+ * the rest keep their defaults.
+ */
+params: Record<string, number>, 
+/**
+ * The deciding drone.
+ */
+self: SelfInput, 
+/**
+ * The waypoint it flies to, m.
+ */
+target: [number, number, number], 
+/**
+ * What it has heard of the others.
+ */
+others: Array<OtherInput>, };
+
+/**
+ * The deciding drone in a [`StepInput`].
+ */
+export type SelfInput = { 
+/**
+ * Position, m.
+ */
+pos: [number, number, number], 
+/**
+ * Compass heading, rad.
+ */
+heading: number, 
+/**
+ * D-FFP's virtual floor before the step, m (floor_min when absent).
+ */
+virtual_floor: number | null, 
+/**
+ * D-FFP's virtual ceiling before the step, m (ceiling_max when absent).
+ */
+virtual_ceiling: number | null, };
+
+/**
+ * One obstacle heard, in a [`StepInput`].
+ */
+export type OtherInput = { 
+/**
+ * Beaconed position, m.
+ */
+pos: [number, number, number], 
+/**
+ * Beaconed heading, rad.
+ */
+heading: number, };
+
+/**
+ * The answer to one step, m/s and rad.
+ */
+export type StepOutput = { 
+/**
+ * Attraction toward the target.
+ */
+attraction: [number, number, number], 
+/**
+ * Total repulsion, after the gain.
+ */
+repulsion: [number, number, number], 
+/**
+ * The clamped command.
+ */
+command: [number, number, number], 
+/**
+ * Yaw command, rad.
+ */
+yaw: number, 
+/**
+ * Virtual floor after the step (updated by D-FFP only), m.
+ */
+virtual_floor: number, 
+/**
+ * Virtual ceiling after the step, m.
+ */
+virtual_ceiling: number, };
+
+/**
+ * A whole control step, every intermediate number. m, m/s, rad.
+ */
+export type Explanation = { 
+/**
+ * `none`, `ffp` or `dffp`.
+ */
+protocol: Protocol, 
+/**
+ * The drone's own position, m.
+ */
+pos: [number, number, number], 
+/**
+ * Its heading, rad.
+ */
+heading: number, 
+/**
+ * The waypoint it flies to, m.
+ */
+target: [number, number, number], 
+/**
+ * 3-D distance to the waypoint, m.
+ */
+to_target_m: number, 
+/**
+ * The slow-down factor: 1 from t_dist on, 0.5 inside.
+ */
+beta: number, 
+/**
+ * The pull toward the waypoint, m/s.
+ */
+attraction: [number, number, number], 
+/**
+ * repulsion_gain * max_speed: a strength of 1 pushes this hard, m/s.
+ */
+push_scale: number, 
+/**
+ * The obstacles heard, in sender order.
+ */
+obstacles: Array<ObstacleTerm>, 
+/**
+ * The sum of the pushes, m/s.
+ */
+repulsion: [number, number, number], 
+/**
+ * attraction + repulsion before the clamp, m/s.
+ */
+sum: [number, number, number], 
+/**
+ * Its length, m/s.
+ */
+sum_speed: number, 
+/**
+ * Whether the sum was longer than max_speed and rescaled to it.
+ */
+clamped: boolean, 
+/**
+ * The command flown, m/s.
+ */
+command: [number, number, number], 
+/**
+ * The yaw command, rad.
+ */
+yaw: number, 
+/**
+ * The virtual floor and ceiling before this step, m.
+ */
+limits_before: VirtualLimits, 
+/**
+ * ... and after it (updated by D-FFP only), m.
+ */
+limits_after: VirtualLimits, 
+/**
+ * D-FFP: the factor on every vertical push this step, or null when none applies.
+ */
+z_reduction: number | null, 
+/**
+ * D-FFP: the lobe's half-width pi / (2 dir_factor), rad; null otherwise.
+ */
+lobe_half_width: number | null, };
+
+/**
+ * One obstacle's row in the inspector. Angles in rad, distances in m, pushes in m/s.
+ */
+export type ObstacleTerm = { 
+/**
+ * The sender's order in the scenario.
+ */
+index: number, 
+/**
+ * The heard (beaconed) position, m.
+ */
+pos: [number, number, number], 
+/**
+ * The heard heading, rad.
+ */
+heading: number, 
+/**
+ * 3-D distance from this drone, m.
+ */
+distance: number, 
+/**
+ * gamma(d) of this protocol's field, in [0, 1].
+ */
+gamma: number, 
+/**
+ * Angle of the obstacle from this drone's heading, rad in [0, pi] (D-FFP's theta for F1;
+ * shown for FFP too, which does not use it).
+ */
+theta_self: number, 
+/**
+ * Angle of this drone from the obstacle's heading, rad in [0, pi] (D-FFP's theta for F2).
+ */
+theta_other: number, 
+/**
+ * D-FFP: this drone's lobe toward the obstacle, F(theta_self); null for FFP.
+ */
+f1: number | null, 
+/**
+ * D-FFP: the obstacle's lobe toward this drone, F(theta_other); null for FFP.
+ */
+f2: number | null, 
+/**
+ * D-FFP: max(F1, F2); null for FFP.
+ */
+f_max: number | null, 
+/**
+ * The dimensionless strength: gamma for FFP, gamma * max(F1, F2) for D-FFP.
+ */
+strength: number, 
+/**
+ * Which part of the field caught it.
+ */
+catch: Catch, 
+/**
+ * D-FFP: the factor on this push's vertical part (the same for every obstacle), or null.
+ */
+z_factor: number | null, 
+/**
+ * Its push after the gain, m/s (what it adds to the repulsion; FFP's is horizontal).
+ */
+push: [number, number, number], };
+
+/**
+ * Which part of the field pushed an obstacle away, for the inspector's colours.
+ */
+export type Catch = "own" | "other" | "floor" | "omni" | "none";
+
+/**
+ * The virtual floor and ceiling, m above ground: D-FFP never pushes a drone through them.
+ */
+export type VirtualLimits = { 
+/**
+ * Virtual floor, m.
+ */
+floor: number, 
+/**
+ * Virtual ceiling, m.
+ */
+ceiling: number, };
+
 /** Offsets into the per-frame state, `STATE.STRIDE` numbers per drone (src/sim/frame.rs). */
 export const STATE = {
   STRIDE: 25,
@@ -446,6 +777,83 @@ export const STATE = {
   VIOLATING: 23,
   NEAREST: 24,
 } as const;
+
+/** The head of an inspected step's flat record (src/sim/inspect.rs `head`); `INSPECT_ROW.STRIDE` numbers per obstacle follow. */
+export const INSPECT_HEAD = {
+  STRIDE: 49,
+  DRONE: 0,
+  TICK: 1,
+  PROTOCOL: 2,
+  STATUS: 3,
+  HELD: 4,
+  POS: 5,
+  HEADING: 8,
+  TARGET: 9,
+  TO_TARGET: 12,
+  BETA: 13,
+  ATTRACTION: 14,
+  PUSH_SCALE: 17,
+  REPULSION: 18,
+  SUM: 21,
+  SUM_SPEED: 24,
+  CLAMPED: 25,
+  COMMAND: 26,
+  YAW: 29,
+  FLOOR_BEFORE: 30,
+  CEILING_BEFORE: 31,
+  FLOOR_AFTER: 32,
+  CEILING_AFTER: 33,
+  Z_REDUCTION: 34,
+  HALF_WIDTH: 35,
+  HEARD_BEYOND: 36,
+  ROWS: 37,
+  PARAMS: 38,
+} as const;
+
+/** One obstacle row of an inspected step's flat record (src/sim/inspect.rs `row`). */
+export const INSPECT_ROW = {
+  STRIDE: 22,
+  INDEX: 0,
+  POS: 1,
+  HEADING: 4,
+  DISTANCE: 5,
+  GAMMA: 6,
+  THETA_SELF: 7,
+  THETA_OTHER: 8,
+  F1: 9,
+  F2: 10,
+  F_MAX: 11,
+  STRENGTH: 12,
+  CATCH: 13,
+  Z_FACTOR: 14,
+  PUSH: 15,
+  AGE_S: 18,
+  NOISE: 19,
+} as const;
+
+/** The head of the law's curves' flat record (src/protocol/explain.rs `law_layout`); five curves of `N` samples follow: theta, dffp_f, distance, ffp_gamma, dffp_gamma. */
+export const LAW = {
+  STRIDE: 7,
+  N: 0,
+  HALF_WIDTH: 1,
+  FLOOR: 2,
+  REACH_FFP: 3,
+  REACH_DFFP: 4,
+  FULL_FFP: 5,
+  FULL_DFFP: 6,
+} as const;
+
+/** Absent values in the flat records (src/layout.rs). */
+export const NONE = -1;
+
+/** `dffp step`'s flat parameter names, in the order of `INSPECT_HEAD.PARAMS` (src/step.rs). */
+export const FLAT_NAMES = ['fr_dist', 'alpha', 'dir_factor', 'dir_ratio', 'floor_min', 'ceiling_max', 'limit_margin', 'altitude_band', 'max_speed', 't_dist', 'repulsion_gain'] as const;
+
+/** The protocols by code, as `INSPECT_HEAD.PROTOCOL` gives it (`Protocol::ALL`). */
+export const PROTOCOLS = ['none', 'ffp', 'dffp'] as const;
+
+/** What caught an obstacle, by code, as `INSPECT_ROW.CATCH` gives it (`Catch::ALL`). */
+export const CATCHES = ['own', 'other', 'floor', 'omni', 'none'] as const;
 
 /** The status codes in `STATE.STATUS` (src/sim/mission.rs). */
 export const STATUS = {
