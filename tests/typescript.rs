@@ -110,6 +110,10 @@ fn generated() -> String {
         parts.push(t);
     }
     parts.push(format!(
+        "/** The thesis's table 5.1 (ArduSim, src/experiments/thesis.rs): no-avoidance time, overheads, minimum distances (s, m). */\nexport const THESIS_TABLE_5_1 = {} as const;",
+        serde_json::to_string(&dffp::experiments::thesis::THESIS_TABLE_5_1).unwrap()
+    ));
+    parts.push(format!(
         "/** Absent values in the flat records (src/layout.rs). */\nexport const NONE = {};",
         dffp::layout::NONE
     ));

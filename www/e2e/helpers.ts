@@ -13,9 +13,11 @@ export function cli(args: string[]): unknown {
   return JSON.parse(execFileSync(cliPath, args, { encoding: 'utf8' }));
 }
 
-/** Opens the page, collecting console errors and warnings and page errors. */
-export async function open(page: Page, query = ''): Promise<string[]> {
+/** Opens the page, collecting console errors and warnings and page errors. The first-visit
+ * overlay is marked as seen (it would cover the panes) unless `intro` is true. */
+export async function open(page: Page, query = '', intro = false): Promise<string[]> {
   const problems: string[] = [];
+  if (!intro) await page.addInitScript(() => localStorage.setItem('dffp-intro-seen', '1'));
   page.on('console', (m) => {
     if (m.type() === 'error' || m.type() === 'warning') problems.push(`${m.type()}: ${m.text()}`);
   });
@@ -25,3 +27,15 @@ export async function open(page: Page, query = ''): Promise<string[]> {
   return problems;
 }
 
+
+/** The plan-view canvas of pane k (0: FFP, 1: D-FFP). */
+export const planCanvas = (k: number) => `.pane[data-pane="${k}"] canvas.plan-canvas`;
+/** The side-view canvas of pane k. */
+export const sideCanvas = (k: number) => `.pane[data-pane="${k}"] canvas.side-canvas`;
+
+/** Runs `dffp step` on JSON lines, returning one parsed object per line. */
+export function cliStep(lines: unknown[]): unknown[] {
+  if (!existsSync(cliPath)) throw new Error(`build the CLI first (cargo build --release): ${cliPath}`);
+  const out = execFileSync(cliPath, ['step'], { input: lines.map((l) => JSON.stringify(l)).join('\n'), encoding: 'utf8' });
+  return out.trim().split('\n').map((l) => JSON.parse(l));
+}

@@ -1,7 +1,7 @@
 import { test, expect, type Page } from '@playwright/test';
 import type { RunReport } from '../src/types';
 import { resolve } from 'node:path';
-import { cli, open, root } from './helpers';
+import { cli, open, planCanvas, root } from './helpers';
 
 test('loads with no console error or warning, and draws', async ({ page }) => {
   const problems = await open(page, './');
@@ -68,15 +68,15 @@ test('dragging a drone moves it in both panes, and the other drone reacts', asyn
 });
 
 async function orangeAt(page: Page, wx: number, wy: number): Promise<boolean> {
-  return page.evaluate(([x, y]) => {
+  return page.evaluate(([x, y, sel]) => {
     const lab = window.dffp.lab;
     const p = lab.worldToClient(1, x, y);
-    const c = document.querySelectorAll('canvas')[1] as HTMLCanvasElement;
+    const c = document.querySelector(sel) as HTMLCanvasElement;
     const r = c.getBoundingClientRect();
     const k = c.width / r.width;
     const d = c.getContext('2d')!.getImageData(Math.round((p.x - r.left) * k), Math.round((p.y - r.top) * k), 1, 1).data;
     return d[0]! - d[2]! > 40;
-  }, [wx, wy] as [number, number]);
+  }, [wx, wy, planCanvas(1)] as [number, number, string]);
 }
 
 test('the lobe turns with the heading (pixels)', async ({ page }) => {
@@ -114,13 +114,13 @@ test('bad URL input shows a message and still loads', async ({ page }) => {
 test('the single file opens from file:// and draws', async ({ page }) => {
   const problems = await open(page, `file://${resolve(root, 'www/dist/dffp-lab.html')}`);
   await page.waitForTimeout(500);
-  const inked = await page.evaluate(() => {
-    const c = document.querySelectorAll('canvas')[1] as HTMLCanvasElement;
+  const inked = await page.evaluate((sel) => {
+    const c = document.querySelector(sel) as HTMLCanvasElement;
     const d = c.getContext('2d')!.getImageData(0, 0, c.width, c.height).data;
     let n = 0;
     for (let i = 0; i < d.length; i += 4) if (d[i]! - d[i + 2]! > 40) n++;
     return n;
-  });
+  }, planCanvas(1));
   expect(inked).toBeGreaterThan(100); // the lobe and the red drone are drawn
   expect(problems).toEqual([]);
 });

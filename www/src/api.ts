@@ -1,14 +1,34 @@
 // `window.dffp`, the scripting API: the command line's objects from the browser console.
-// Whole runs go to a worker (they return Promises); `dffp.lab` drives the live panes.
+// Whole runs go to a worker (they return Promises); `dffp.lab` drives the live panes, and
+// `dffp.lab.inspect(pane, drone)` takes a drone's control step apart.
 
 import type { App } from './app';
 import type { Clock } from './clock';
 import { core } from './core';
 import { errorText, showError } from './errors';
 import type { Fuzzer } from './fuzz';
+import type { Announcer } from './announce';
+import type { GuidePanel } from './guide';
+import type { Help } from './help';
+import type { Inspector } from './inspector';
+import type { LawPlots } from './lawplots';
 import { STATE, STATUS, type Params, type RunReport, type Scenario, type ScenarioInfo } from './types';
 
-export function makeApi(app: App, clock: Clock, fuzzer: () => Fuzzer | null) {
+/** The teaching parts of the page, for the scripting API. */
+export interface Teaching {
+  inspector: Inspector;
+  plots: LawPlots;
+  guide: GuidePanel;
+  help: Help;
+  announcer: Announcer;
+}
+
+export function makeApi(app: App, clock: Clock, teach: Teaching, fuzzer: () => Fuzzer | null) {
+  const pane = (k: number) => {
+    const p = app.lab.panes[k];
+    if (!p) throw new Error(`pane: no pane ${k} (there are ${app.lab.panes.length})`);
+    return p;
+  };
   return {
     version: core.version(),
     /** The built-in scenarios: [{name, description, drones}]. */
@@ -46,6 +66,37 @@ export function makeApi(app: App, clock: Clock, fuzzer: () => Fuzzer | null) {
       params: () => structuredClone(app.params),
       setParams: (p: Params) => app.applyParams(p),
       scenario: () => structuredClone(app.lab.scenario),
+      /** Drone `i`'s last control step in pane `k` taken apart, as `dffp inspect --json`
+       * prints it; its `input` fed to `dffp step` gives its `output`. Null when it has none. */
+      inspect: (k: number, i: number) => {
+        const p = pane(k);
+        if (!Number.isInteger(i) || i < 0 || i >= p.n) throw new Error(`drone: no drone ${i} (there are ${p.n})`);
+        return p.inspect(i, app.lab.ids);
+      },
+      /** Selects drone `i` for the inspector (in pane `k`), or none with null. */
+      select: (i: number | null, k?: number) => app.select(i, k),
+      selected: () => ({ drone: app.selected, pane: app.inspectPane }),
+      /** Goes to physics step `tick` of the recorded run (paused there). */
+      seek: (tick: number) => {
+        clock.setRunning(false);
+        app.seek(tick);
+        return app.lab.tick;
+      },
+      stepBack: () => clock.stepBack(),
+      tick: () => app.lab.tick,
+      horizon: () => app.lab.horizon,
+      /** The key moments of the scenario, flown unattended; `jump('lobe')` or `jump('closest-K')`. */
+      keyMoments: () => teach.guide.momentsNow(),
+      jump: (which: string) => teach.guide.jump(which),
+      /** The law's plots as drawn: the curves' marks and the inspected obstacles' dots. */
+      law: () => ({ halfWidth: teach.plots.curves.halfWidth, floor: teach.plots.curves.floor, reach: teach.plots.curves.reach, dots: teach.plots.dots }),
+      announcements: () => [...teach.announcer.log],
+      view: (k: number) => {
+        const v = app.views[k]!;
+        return { cx: v.cx, cy: v.cy, scale: v.scale };
+      },
+      chartLegend: () => app.chart.legendText(),
+      sideScreenPosition: (k: number, i: number) => app.sideScreenPosition(k, i),
       screenPosition: (pane: number, i: number) => app.screenPosition(pane, i),
       worldToClient: (pane: number, x: number, y: number) => app.worldToClient(pane, x, y),
       frames: () => app.frames,

@@ -1,6 +1,7 @@
 // The lab's state and its one way to change it: the scenario in the panes, the parameters, the
-// seed, the drawing options; loading a scenario or new parameters goes through here, and the
-// modules (clock, drag, metrics, chart, controls) listen.
+// seed, the drawing options, the selected drone and the views; loading a scenario or new
+// parameters goes through here, and the modules (clock, drag, metrics, chart, controls, the
+// inspector, the side view, the plots, the guide) listen.
 
 import { core } from './core';
 import { byId } from './dom';
@@ -9,22 +10,18 @@ import { baselineKey, getParam, withParam } from './params';
 import { Lab, DEFAULT_PROTOCOLS } from './sim';
 import { drawPane, ISO_LEVELS, type DrawOptions, type FieldShapes } from './render';
 import { View } from './view';
+import { SideView } from './sideview';
 import { Pool, Cancelled } from './workers';
 import { SeparationChart } from './charts';
 import { Sliders, scenarioButtons } from './controls';
 import { renderMetrics } from './metrics';
-import { STATE, STATUS, type ParamInfo, type Params, type ProtocolName, type Scenario, type ScenarioInfo } from './types';
-
-/** The pane titles, by protocol. */
-export const TITLES: Record<ProtocolName, string> = {
-  none: 'No avoidance',
-  ffp: 'FFP — omnidirectional',
-  dffp: 'D-FFP — directional',
-};
+import { shortName, title } from './names';
+import { STATE, STATUS, type Inspection, type ParamInfo, type Params, type ProtocolName, type Scenario, type ScenarioInfo } from './types';
 
 /** The most drones the page flies (the URL and the N field are checked against it). */
 export const MAX_PAGE_DRONES = 1000;
 
+type Event = 'loaded' | 'changed' | 'selected' | 'seeked' | 'frame';
 type Listener = () => void;
 
 export class App {
@@ -35,41 +32,57 @@ export class App {
   protocols: ProtocolName[] = [...DEFAULT_PROTOCOLS];
   /** Bumped by every load: work started for an older lab (a fast-forward, a baseline) stops. */
   generation = 0;
-  readonly opt: DrawOptions = { vectors: false, fields: true, trails: true, routes: true };
+  /** Bumped by every change of the parameters, so cached results know they are stale. */
+  paramsVersion = 0;
+  readonly opt: DrawOptions = { vectors: false, fields: true, trails: true, routes: true, scale: 1 };
   readonly canvases: HTMLCanvasElement[];
+  readonly sideCanvases: HTMLCanvasElement[];
   readonly views: View[];
+  readonly sideViews: SideView[];
   readonly pool = new Pool();
   readonly chart: SeparationChart;
+  /** The drone being inspected (its index, the same in every pane), or null. */
+  selected: number | null = null;
+  /** The pane whose step the inspector shows. */
+  inspectPane = 1;
+  /** Keep the selected drone in the middle of each pane. */
+  follow = false;
+  /** The user zoomed or panned: a resize keeps their view instead of fitting again. */
+  userView = false;
   private readonly sliders: Sliders;
   private readonly buttons: Map<string, HTMLButtonElement>;
   private field: FieldShapes | null = null;
   private baselineFor = '';
   private baselineWaiters: ((v: number | null) => void)[] = [];
   private lastMetrics = 0;
-  private readonly listeners: Record<'loaded' | 'changed', Listener[]> = { loaded: [], changed: [] };
+  private readonly listeners: Record<Event, Listener[]> = { loaded: [], changed: [], selected: [], seeked: [], frame: [] };
+  private cache: { key: string; value: (Inspection | null)[] } = { key: '', value: [] };
   firstFrameAt: number | null = null;
   frames = 0;
 
   constructor() {
     this.defaults = core.defaultParams() as Params;
     this.params = structuredClone(this.defaults);
-    this.canvases = Array.from(document.querySelectorAll<HTMLCanvasElement>('.pane canvas'));
+    this.canvases = Array.from(document.querySelectorAll<HTMLCanvasElement>('.pane canvas.plan-canvas'));
+    this.sideCanvases = Array.from(document.querySelectorAll<HTMLCanvasElement>('.pane canvas.side-canvas'));
     this.views = this.canvases.map(() => new View());
+    this.sideViews = this.sideCanvases.map(() => new SideView());
     this.chart = new SeparationChart(byId('chart'));
     this.buttons = scenarioButtons(core.scenarios() as ScenarioInfo[], (n) => this.loadNamed(n));
     this.sliders = new Sliders(core.sliders() as ParamInfo[], (path, v) => this.applyParams(withParam(this.params, path, v)));
     this.sliders.show(this.params);
     byId('defaults').addEventListener('click', () => this.applyParams(structuredClone(this.defaults)));
-    for (const c of this.canvases) new ResizeObserver(() => this.resize()).observe(c);
+    for (const c of [...this.canvases, ...this.sideCanvases]) new ResizeObserver(() => this.resize(false)).observe(c);
     this.computeField();
   }
 
-  /** Calls `fn` after every load ('loaded') or after the parameters or the state changed by hand. */
-  on(event: 'loaded' | 'changed', fn: Listener): void {
+  /** Calls `fn` after every load ('loaded'), change of parameters or state by hand ('changed'),
+   * new selection ('selected'), jump in time ('seeked'), or drawn frame ('frame'). */
+  on(event: Event, fn: Listener): void {
     this.listeners[event].push(fn);
   }
 
-  private emit(event: 'loaded' | 'changed'): void {
+  emit(event: Event): void {
     for (const fn of this.listeners[event]) fn();
   }
 
@@ -98,15 +111,23 @@ export class App {
     this.lab = lab;
     this.generation++;
     this.baselineFor = '';
+    this.cache.key = '';
+    lab.onRewrite = () => this.chart.truncateAfter(lab.time);
+    lab.onSample = () => this.chart.sample(lab);
+    if (this.selected !== null && this.selected >= lab.n) this.selected = null;
     showError(null);
     for (const [n, b] of this.buttons) b.setAttribute('aria-pressed', String(n === s.name));
     byId('description').textContent = s.description;
+    this.lab.panes.forEach((p, k) => {
+      const h = document.getElementById(`pane-title-${k}`);
+      if (h) h.textContent = title(p.protocol);
+    });
     this.chart.reset(
-      this.lab.panes.map((p) => TITLES[p.protocol].split(' ')[0]!),
+      this.lab.panes.map((p) => shortName(p.protocol)),
       getParam(this.params, 'metrics.collision_distance_m'),
     );
     this.requestBaseline();
-    this.resize();
+    this.resize(true);
     this.updateMetrics(true);
     this.emit('loaded');
     return null;
@@ -121,11 +142,42 @@ export class App {
     } catch (e) {
       showError(errorText(e));
     }
+    this.paramsVersion++;
     this.sliders.show(this.params);
     this.computeField();
     this.requestBaseline();
     this.updateMetrics(true);
     this.emit('changed');
+  }
+
+  /** Selects drone `i` for the inspector (null: none); `pane` is the pane it was picked in. */
+  select(i: number | null, pane?: number): void {
+    const valid = i !== null && i >= 0 && i < this.lab.n ? i : null;
+    if (pane !== undefined && pane >= 0 && pane < this.lab.panes.length) this.inspectPane = pane;
+    if (valid === this.selected && pane === undefined) return;
+    this.selected = valid;
+    this.cache.key = '';
+    this.emit('selected');
+    this.draw();
+  }
+
+  /** Goes to physics step `tick` of the recorded run in every pane, paused where it lands. */
+  seek(tick: number): void {
+    this.lab.seek(tick);
+    this.updateMetrics(true);
+    this.emit('seeked');
+    this.draw();
+  }
+
+  /** The selected drone's step in each pane (null where it has none), computed once per step. */
+  inspections(): (Inspection | null)[] {
+    const i = this.selected;
+    if (i === null) return this.lab.panes.map(() => null);
+    const key = `${this.generation}:${this.lab.tick}:${i}:${this.paramsVersion}:${this.lab.held?.index ?? -1}`;
+    if (key !== this.cache.key) {
+      this.cache = { key, value: this.lab.panes.map((p) => p.inspect(i, this.lab.ids)) };
+    }
+    return this.cache.value;
   }
 
   /** Flies the no-avoidance baseline in a worker when what it depends on changed; the page
@@ -163,30 +215,84 @@ export class App {
     this.field = { levels: ISO_LEVELS, lines: ISO_LEVELS.map((l) => core.isoLine(l, this.params, 240)) };
   }
 
-  resize(): void {
+  /** Sizes the canvases to their boxes; `refit` also fits the views to the scenario (a load,
+   * the Fit button), otherwise the zoom and pan are kept. */
+  resize(refit: boolean): void {
     if (!this.lab) return;
     const dpr = window.devicePixelRatio || 1;
+    for (const c of [...this.canvases, ...this.sideCanvases]) {
+      c.width = Math.max(1, Math.round(c.clientWidth * dpr));
+      c.height = Math.max(1, Math.round(c.clientHeight * dpr));
+    }
+    if (refit) this.userView = false;
     this.canvases.forEach((c, k) => {
-      const w = c.clientWidth, h = c.clientHeight;
-      c.width = Math.max(1, Math.round(w * dpr));
-      c.height = Math.max(1, Math.round(h * dpr));
-      const margin = Math.max(40, getParam(this.params, 'ffp.fr_dist') * 0.5);
-      this.views[k]!.fit(this.lab.scenario, w, h, margin);
+      const v = this.views[k]!;
+      if (!this.userView) {
+        const margin = Math.max(40, getParam(this.params, 'ffp.fr_dist') * 0.5);
+        v.fit(this.lab.scenario, c.clientWidth, c.clientHeight, margin);
+      } else v.resize(c.clientWidth, c.clientHeight);
     });
     this.draw();
   }
 
+  /** Fits every view to the scenario again. */
+  fit(): void {
+    this.follow = false;
+    byId('follow').setAttribute('aria-pressed', 'false');
+    this.resize(true);
+  }
+
+  /** After pane `k`'s view was zoomed or panned: the other panes take the same view. */
+  syncViews(k: number): void {
+    const v = this.views[k];
+    if (!v) return;
+    this.views.forEach((w, j) => {
+      if (j !== k) w.follow(v);
+    });
+    this.draw();
+  }
+
+  private followSelected(): void {
+    const i = this.selected;
+    if (!this.follow || i === null) return;
+    this.lab.panes.forEach((p, k) => {
+      const v = this.views[k]!;
+      const o = i * STATE.STRIDE;
+      v.cx = p.state[o + STATE.X]!;
+      v.cy = p.state[o + STATE.X + 1]!;
+    });
+  }
+
   draw(): void {
+    this.followSelected();
+    const ins = this.inspections();
+    const opt = this.opt;
     this.lab.panes.forEach((p, k) => {
       const c = this.canvases[k];
       const ctx = c?.getContext('2d');
       if (!c || !ctx) return;
       const dpr = c.width / Math.max(1, c.clientWidth);
       ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
-      drawPane(ctx, p, this.lab.scenario, this.views[k]!, this.params, p.protocol === 'dffp' ? this.field : null, this.opt, TITLES[p.protocol]);
+      const sel = this.selected === null ? null : { drone: this.selected, inspection: ins[k] ?? null };
+      drawPane(ctx, p, this.lab.scenario, this.views[k]!, this.params, p.protocol === 'dffp' ? this.field : null, opt, sel);
+      const side = this.sideCanvases[k];
+      const sctx = side?.getContext('2d');
+      if (side && sctx) {
+        const sd = side.width / Math.max(1, side.clientWidth);
+        sctx.setTransform(sd, 0, 0, sd, 0, 0);
+        this.sideViews[k]!.draw(sctx, p, this.lab.scenario, side.clientWidth, side.clientHeight, this.reference(), this.params, opt);
+      }
     });
     this.frames++;
     if (this.firstFrameAt === null) this.firstFrameAt = performance.now();
+    this.emit('frame');
+  }
+
+  /** The drone whose track the side views follow: the selected one, else the first that avoids. */
+  reference(): number {
+    if (this.selected !== null) return this.selected;
+    const k = this.lab.scenario.drones.findIndex((d) => d.avoids);
+    return Math.max(0, k);
   }
 
   /** Re-reads the reports and redraws the metrics (at most five times a second unless forced). */
@@ -196,6 +302,7 @@ export class App {
     this.lastMetrics = now;
     this.lab.updateReports();
     this.chart.sample(this.lab);
+    this.chart.update(this.lab.time);
     renderMetrics(this.lab, getParam(this.params, 'metrics.collision_distance_m'));
   }
 
@@ -208,7 +315,10 @@ export class App {
       const o = i * STATE.STRIDE;
       if (st[o + STATE.STATUS] === STATUS.Landed) continue;
       const d = Math.hypot(v.sx(st[o + STATE.X]!) - px, v.sy(st[o + STATE.X + 1]!) - py);
-      if (d <= bestD) { bestD = d; best = i; }
+      if (d <= bestD) {
+        bestD = d;
+        best = i;
+      }
     }
     return best;
   }
@@ -224,5 +334,15 @@ export class App {
   screenPosition(pane: number, i: number): { x: number; y: number } {
     const st = this.lab.panes[pane]!.state;
     return this.worldToClient(pane, st[i * STATE.STRIDE + STATE.X]!, st[i * STATE.STRIDE + STATE.X + 1]!);
+  }
+
+  /** Where drone i is drawn in pane k's side view, in client pixels. */
+  sideScreenPosition(pane: number, i: number): { x: number; y: number } {
+    const st = this.lab.panes[pane]!.state;
+    const o = i * STATE.STRIDE;
+    const sv = this.sideViews[pane]!;
+    const r = this.sideCanvases[pane]!.getBoundingClientRect();
+    const p = sv.toScreen(st[o + STATE.X]!, st[o + STATE.X + 1]!, st[o + STATE.X + 2]!);
+    return { x: r.left + p.x, y: r.top + p.y };
   }
 }

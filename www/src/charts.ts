@@ -1,5 +1,7 @@
 // The separation chart: the closest distance between two airborne drones over time, one line
-// per pane, with the collision distance (uPlot, bundled). Its buffer is bounded: past
+// per pane, with the collision distance (uPlot, bundled). Its legend shows the values at the
+// cursor, or the latest when the cursor is elsewhere; a vertical line marks the time the panes
+// show (after stepping back it is before the end of the lines). Its buffer is bounded: past
 // MAX_POINTS samples every other one is dropped, so an hour-long run costs what a minute does.
 
 import uPlot from 'uplot';
@@ -8,6 +10,7 @@ import type { Lab } from './sim';
 import { STATE } from './types';
 
 const MAX_POINTS = 1200;
+/** The panes' lines, Okabe-Ito: blue, orange, green, purple. */
 const COLOURS = ['#0072b2', '#e69f00', '#009e73', '#cc79a7'];
 
 type Series = (number | null)[];
@@ -22,6 +25,9 @@ export class SeparationChart {
   private every = 0.2;
   private readonly el: HTMLElement;
   private labels: string[] = [];
+  /** The time the panes show, s. */
+  private now = 0;
+  private hovering = false;
 
   constructor(el: HTMLElement) {
     this.el = el;
@@ -29,36 +35,69 @@ export class SeparationChart {
   }
 
   private size(): { width: number; height: number } {
-    return { width: Math.max(300, this.el.clientWidth - 8), height: 170 };
+    return { width: Math.max(240, this.el.clientWidth - 8), height: 160 };
   }
 
   private build(): void {
     this.plot?.destroy();
+    const dash = (u: uPlot) => {
+      const x = u.valToPos(this.now, 'x', true);
+      const ctx = u.ctx;
+      ctx.save();
+      ctx.strokeStyle = '#444';
+      ctx.setLineDash([3, 3]);
+      ctx.beginPath();
+      ctx.moveTo(x, u.bbox.top);
+      ctx.lineTo(x, u.bbox.top + u.bbox.height);
+      ctx.stroke();
+      ctx.restore();
+    };
     const opts: uPlot.Options = {
       ...this.size(),
-      title: 'Closest pair now (m)',
       scales: {
         x: { time: false, range: (_u, _min, max) => [0, Math.max(10, Number.isFinite(max) ? max : 10)] },
         y: { range: (_u, _min, max) => [0, Math.max(50, Math.min(300, Number.isFinite(max) ? max * 1.1 : 50))] },
       },
-      axes: [{ label: 's' }, { label: 'm' }],
+      axes: [{ label: 'time, s' }, { label: 'distance, m' }],
       series: [
-        { label: 't (s)', value: (_u, v) => (v === null ? '—' : v.toFixed(1)) },
+        { label: 't', value: (_u, v) => (v === null ? '—' : `${v.toFixed(1)} s`) },
         ...this.labels.map((label, k) => ({
           label,
           stroke: COLOURS[k % COLOURS.length]!,
           width: 2,
+          dash: k === 1 ? [8, 3] : undefined,
           value: (_u: uPlot, v: number | null) => (v === null ? '—' : `${v.toFixed(1)} m`),
         })),
-        { label: 'collision distance', stroke: '#d55e00', dash: [4, 4], width: 1, value: () => `${this.safety} m` },
+        { label: 'collision', stroke: '#d55e00', dash: [2, 3], width: 1.5, value: () => `${this.safety} m` },
       ],
       legend: { show: true, live: true },
+      cursor: { drag: { x: false, y: false } },
+      hooks: {
+        draw: [dash],
+        setCursor: [
+          (u) => {
+            this.hovering = u.cursor.idx !== null && u.cursor.idx !== undefined;
+          },
+        ],
+      },
     };
     this.plot = new uPlot(opts, this.data(), this.el);
   }
 
   private data(): uPlot.AlignedData {
     return [this.t, ...this.lines, this.limit] as uPlot.AlignedData;
+  }
+
+  /** Puts the data in, and the latest values in the legend unless the cursor is on the chart. */
+  show(): void {
+    const p = this.plot;
+    if (!p) return;
+    p.setData(this.data());
+    if (!this.hovering && this.t.length > 0) {
+      let idx = this.t.length - 1;
+      while (idx > 0 && this.t[idx]! > this.now + 1e-9) idx--;
+      p.setLegend({ idx }, false);
+    }
   }
 
   /** Starts a new run: one line per pane, labelled. */
@@ -68,29 +107,50 @@ export class SeparationChart {
     this.lines = labels.map(() => []);
     this.limit = [];
     this.every = 0.2;
+    this.now = 0;
     if (this.plot === null || labels.join() !== this.labels.join()) {
       this.labels = labels;
       this.build();
-    } else this.plot.setData(this.data());
+    }
+    this.show();
   }
 
+  /** Takes a sample of the panes now if one is due (the lab calls it as it steps, so the
+   * lines do not depend on the frame rate); shown at the next `show`. */
   sample(lab: Lab): void {
     const time = lab.time;
+    this.now = time;
     const last = this.t[this.t.length - 1];
-    if (last !== undefined && time < last + this.every) return;
-    this.t.push(time);
-    lab.panes.forEach((p, k) => {
-      const st = p.state;
-      let m = Infinity;
-      for (let o = 0; o < st.length; o += STATE.STRIDE) {
-        const v = st[o + STATE.NEAREST]!;
-        if (v >= 0 && v < m) m = v;
-      }
-      this.lines[k]?.push(Number.isFinite(m) ? m : null);
-    });
-    this.limit.push(this.safety);
-    if (this.t.length > MAX_POINTS) this.thin();
-    this.plot?.setData(this.data());
+    if (last === undefined || time >= last + this.every) {
+      this.t.push(time);
+      lab.panes.forEach((p, k) => {
+        const st = p.state;
+        let m = Infinity;
+        for (let o = 0; o < st.length; o += STATE.STRIDE) {
+          const v = st[o + STATE.NEAREST]!;
+          if (v >= 0 && v < m) m = v;
+        }
+        this.lines[k]?.push(Number.isFinite(m) ? m : null);
+      });
+      this.limit.push(this.safety);
+      if (this.t.length > MAX_POINTS) this.thin();
+    }
+  }
+
+  /** Redraws for the time the panes show now. */
+  update(time: number): void {
+    this.now = time;
+    this.show();
+  }
+
+  /** Forgets the samples after `time`, s: the recorded future was rewritten from there. */
+  truncateAfter(time: number): void {
+    let n = this.t.length;
+    while (n > 0 && this.t[n - 1]! > time + 1e-9) n--;
+    this.t.length = n;
+    for (const l of this.lines) l.length = n;
+    this.limit.length = n;
+    this.show();
   }
 
   /** Keeps every other sample, and samples half as often from now on. */
@@ -105,5 +165,10 @@ export class SeparationChart {
   /** Samples held now (for the bounded-memory test). */
   get points(): number {
     return this.t.length;
+  }
+
+  /** The legend's text as shown (for the legend test). */
+  legendText(): string {
+    return this.el.querySelector('.u-legend')?.textContent ?? '';
   }
 }

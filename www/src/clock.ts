@@ -32,6 +32,7 @@ export class Clock {
   }
 
   setRunning(on: boolean): void {
+    if (on && this.app.lab.done && !this.app.lab.held) on = false;
     this.running = on;
     const b = byId('play');
     b.textContent = on ? '❚❚ Pause' : '▶ Play';
@@ -48,13 +49,32 @@ export class Clock {
     return this.ff !== null;
   }
 
+  /** Physics steps in one control period (0.2 s by default). */
+  private periodSteps(): number {
+    const period = getParam(this.app.params, 'control.period_s');
+    return Math.max(1, Math.round(period / this.app.lab.dt));
+  }
+
   /** One control period (0.2 s by default). */
   stepControl(): void {
-    const lab = this.app.lab;
-    const period = getParam(this.app.params, 'control.period_s');
-    lab.step(Math.max(1, Math.round(period / lab.dt)));
+    this.app.lab.step(this.periodSteps());
     this.app.updateMetrics(true);
     this.app.draw();
+  }
+
+  /** One control period back: the core flies the run again to there, exactly. Pauses. */
+  stepBack(): void {
+    this.setRunning(false);
+    const lab = this.app.lab;
+    if (lab.tick === 0) return;
+    this.app.seek(Math.max(0, lab.tick - this.periodSteps()));
+  }
+
+  /** The next speed up (+1) or down (-1) the list. */
+  changeSpeed(by: 1 | -1): void {
+    const k = SPEEDS.indexOf(this.speed as (typeof SPEEDS)[number]);
+    const next = SPEEDS[Math.min(SPEEDS.length - 1, Math.max(0, (k < 0 ? 4 : k) + by))];
+    if (next !== undefined) this.setSpeed(next);
   }
 
   /** Runs every pane to the end in chunks, drawing as it goes; resolves when done, or when

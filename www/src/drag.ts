@@ -1,62 +1,178 @@
-// Dragging a drone with a mouse, pen or finger, in either pane: it moves in every pane, hovers at
-// the pointer and keeps beaconing; released, it resumes its mission. A drag ends cleanly however
-// the pointer goes: released outside the canvas or the window (the capture keeps it), cancelled
-// by the browser, the capture lost, or the window losing focus mid-drag.
+// Pointers on the panes. On a drone: a tap selects it for the inspector; a drag (past a few
+// pixels, so a tap never moves it) holds it where the pointer goes, in every pane: it hovers
+// there and keeps beaconing, and resumes its mission when released. In the side view the drag
+// also sets its altitude. On empty ground a drag pans and the wheel or a pinch zooms, both panes
+// together. A drag ends cleanly however the pointer goes: released outside the canvas or the
+// window (the capture keeps it), cancelled by the browser, the capture lost, or the window
+// losing focus mid-drag.
 
 import type { App } from './app';
+import { STATE } from './types';
 
+/** A pointer must move this far (px) before a press on a drone becomes a drag. */
+const DRAG_THRESHOLD_PX = 4;
+/** Each wheel notch zooms by this factor. */
+const WHEEL_ZOOM = 1.15;
+
+type Press = { id: number; x: number; y: number; drone: number; dragging: boolean; lastX: number; lastY: number };
+
+function capture(canvas: HTMLCanvasElement, id: number): void {
+  try {
+    canvas.setPointerCapture(id);
+  } catch {
+    /* a synthetic pointer may not be capturable */
+  }
+}
+
+/** The plan view of pane `pane`. */
 export function wireDrag(app: App, canvas: HTMLCanvasElement, pane: number): void {
-  let pointer: number | null = null;
+  const presses = new Map<number, Press>();
+  let pinch: { d: number } | null = null;
 
-  const world = (e: PointerEvent) => {
+  const local = (e: PointerEvent | WheelEvent) => {
     const r = canvas.getBoundingClientRect();
-    const v = app.views[pane]!;
-    const px = e.clientX - r.left, py = e.clientY - r.top;
-    return { x: v.wx(px), y: v.wy(py), px, py };
+    return { px: e.clientX - r.left, py: e.clientY - r.top };
   };
 
-  const end = () => {
-    if (pointer === null) return;
-    const id = pointer;
-    pointer = null;
+  const end = (id: number) => {
+    const p = presses.get(id);
+    if (!p) return;
+    presses.delete(id);
+    pinch = null;
     if (canvas.hasPointerCapture(id)) canvas.releasePointerCapture(id);
     canvas.classList.remove('dragging');
-    app.lab.drop();
+    if (p.dragging && p.drone >= 0) app.lab.drop();
     app.draw();
   };
 
   canvas.addEventListener('pointerdown', (e) => {
-    if (pointer !== null) return;
-    const p = world(e);
-    const i = app.nearestDrone(pane, p.px, p.py, e.pointerType === 'touch' ? 32 : 18);
-    if (i < 0) return;
-    // Capture keeps the drag when the pointer leaves the canvas; the id check does not rely on it.
-    try {
-      canvas.setPointerCapture(e.pointerId);
-    } catch {
-      /* a synthetic pointer may not be capturable */
+    if (presses.size >= 2) return;
+    const { px, py } = local(e);
+    const drone = presses.size === 0 ? app.nearestDrone(pane, px, py, e.pointerType === 'touch' ? 32 : 18) : -1;
+    capture(canvas, e.pointerId);
+    presses.set(e.pointerId, { id: e.pointerId, x: px, y: py, drone, dragging: false, lastX: px, lastY: py });
+    if (drone >= 0) app.select(drone, pane);
+    if (presses.size === 2) {
+      // A second finger: the first one's drag (if any) ends, a pinch starts.
+      for (const p of presses.values()) if (p.dragging && p.drone >= 0) app.lab.drop();
+      const [a, b] = [...presses.values()];
+      pinch = { d: Math.hypot(a!.lastX - b!.lastX, a!.lastY - b!.lastY) };
     }
-    pointer = e.pointerId;
-    canvas.classList.add('dragging');
-    app.lab.grab(i, p.x, p.y);
+    e.preventDefault();
+  });
+
+  canvas.addEventListener('pointermove', (e) => {
+    const p = presses.get(e.pointerId);
+    if (!p) return;
+    const { px, py } = local(e);
+    const dx = px - p.lastX, dy = py - p.lastY;
+    p.lastX = px;
+    p.lastY = py;
+    const v = app.views[pane]!;
+    if (pinch && presses.size === 2) {
+      const [a, b] = [...presses.values()];
+      const d = Math.hypot(a!.lastX - b!.lastX, a!.lastY - b!.lastY);
+      if (pinch.d > 0 && d > 0) v.zoomAt(d / pinch.d, (a!.lastX + b!.lastX) / 2, (a!.lastY + b!.lastY) / 2);
+      pinch.d = d;
+      app.userView = true;
+      app.syncViews(pane);
+      return;
+    }
+    if (!p.dragging && Math.hypot(px - p.x, py - p.y) < DRAG_THRESHOLD_PX) return;
+    if (p.drone >= 0) {
+      if (!p.dragging) {
+        p.dragging = true;
+        canvas.classList.add('dragging');
+        app.lab.grab(p.drone, v.wx(px), v.wy(py));
+      } else app.lab.moveHeld(v.wx(px), v.wy(py));
+      app.draw();
+    } else {
+      p.dragging = true;
+      v.panBy(dx, dy);
+      app.userView = true;
+      app.syncViews(pane);
+    }
+  });
+
+  const up = (e: PointerEvent) => end(e.pointerId);
+  canvas.addEventListener('pointerup', up);
+  canvas.addEventListener('pointercancel', up);
+  canvas.addEventListener('lostpointercapture', up);
+  window.addEventListener('blur', () => {
+    for (const id of [...presses.keys()]) end(id);
+  });
+  canvas.addEventListener(
+    'wheel',
+    (e) => {
+      e.preventDefault();
+      const { px, py } = local(e);
+      app.views[pane]!.zoomAt(e.deltaY < 0 ? WHEEL_ZOOM : 1 / WHEEL_ZOOM, px, py);
+      app.userView = true;
+      app.syncViews(pane);
+    },
+    { passive: false },
+  );
+  app.on('loaded', () => {
+    presses.clear();
+    pinch = null;
+    canvas.classList.remove('dragging');
+  });
+}
+
+/** The side view of pane `pane`: a drag on a drone moves it along the track and in altitude,
+ * keeping its offset from the track. */
+export function wireSideDrag(app: App, canvas: HTMLCanvasElement, pane: number): void {
+  let press: (Press & { cross: number }) | null = null;
+
+  const local = (e: PointerEvent) => {
+    const r = canvas.getBoundingClientRect();
+    return { px: e.clientX - r.left, py: e.clientY - r.top };
+  };
+  const end = () => {
+    if (!press) return;
+    const p = press;
+    press = null;
+    if (canvas.hasPointerCapture(p.id)) canvas.releasePointerCapture(p.id);
+    if (p.dragging) app.lab.drop();
     app.draw();
+  };
+
+  canvas.addEventListener('pointerdown', (e) => {
+    if (press) return;
+    const { px, py } = local(e);
+    const sv = app.sideViews[pane]!;
+    const p = app.lab.panes[pane];
+    if (!p) return;
+    const drone = sv.nearest(p, px, py, e.pointerType === 'touch' ? 28 : 16);
+    if (drone < 0) return;
+    const o = drone * STATE.STRIDE;
+    const cross = sv.project(p.state[o + STATE.X]!, p.state[o + STATE.X + 1]!).c;
+    capture(canvas, e.pointerId);
+    press = { id: e.pointerId, x: px, y: py, drone, dragging: false, lastX: px, lastY: py, cross };
+    app.select(drone, pane);
     e.preventDefault();
   });
   canvas.addEventListener('pointermove', (e) => {
-    if (pointer !== e.pointerId || !app.lab.held) return;
-    const p = world(e);
-    app.lab.moveHeld(p.x, p.y);
+    if (!press || press.id !== e.pointerId) return;
+    const { px, py } = local(e);
+    if (!press.dragging && Math.hypot(px - press.x, py - press.y) < DRAG_THRESHOLD_PX) return;
+    const sv = app.sideViews[pane]!;
+    const { s, z } = sv.fromScreen(px, py);
+    const w = sv.unproject(s, press.cross);
+    if (!press.dragging) {
+      press.dragging = true;
+      app.lab.grab(press.drone, w.x, w.y, Math.max(0, z));
+    } else app.lab.moveHeld(w.x, w.y, Math.max(0, z));
     app.draw();
   });
   const up = (e: PointerEvent) => {
-    if (pointer === e.pointerId) end();
+    if (press?.id === e.pointerId) end();
   };
   canvas.addEventListener('pointerup', up);
   canvas.addEventListener('pointercancel', up);
   canvas.addEventListener('lostpointercapture', up);
   window.addEventListener('blur', end);
   app.on('loaded', () => {
-    pointer = null;
-    canvas.classList.remove('dragging');
+    press = null;
   });
 }

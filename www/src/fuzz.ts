@@ -38,8 +38,12 @@ export class Fuzzer {
   readonly seed: number;
   private readonly perFrame: number;
 
-  constructor(seed: number, perFrame = 12) {
+  /** Closes the dialogs the keys may have opened, so the page is usable when the fuzz stops. */
+  private readonly tidy: () => void;
+
+  constructor(seed: number, tidy: () => void = () => undefined, perFrame = 12) {
     this.seed = seed;
+    this.tidy = tidy;
     this.rnd = mulberry32(seed);
     this.perFrame = perFrame;
     requestAnimationFrame(this.tick);
@@ -50,6 +54,7 @@ export class Fuzzer {
     if (this.held) this.pointer('pointerup', this.held.canvas, this.held.id, 0.5, 0.5);
     this.held = null;
     document.body.style.width = '';
+    this.tidy();
   }
 
   stats(): FuzzStats {

@@ -1,12 +1,22 @@
-// Bootstrap: load the WASM core, build the page, follow the address, expose window.dffp, start
-// the clock.
+// Bootstrap: load the WASM core, build the page (the lab, then its teaching parts: inspector,
+// plots, guide, help, live announcements, keyboard), follow the address, expose window.dffp,
+// start the clock.
 
 import './style.css';
 import { App } from './app';
-import { makeApi, type Api } from './api';
+import { makeApi, type Api, type Teaching } from './api';
+import { Announcer } from './announce';
+import { GuidePanel } from './guide';
+import { Help } from './help';
+import { Inspector } from './inspector';
+import { Keyboard } from './keyboard';
+import { LawPlots } from './lawplots';
+import { wireProjector } from './projector';
+import { wireScrub } from './scrub';
+import { wireViews } from './views';
 import { Clock } from './clock';
 import { loadCore } from './core';
-import { wireDrag } from './drag';
+import { wireDrag, wireSideDrag } from './drag';
 import { crash, errorText, showError, wireCrashScreen } from './errors';
 import { Fuzzer } from './fuzz';
 import { wireTransport } from './transport';
@@ -24,16 +34,28 @@ async function main(): Promise<void> {
   window.addEventListener('error', (e) => (e.error instanceof WebAssembly.RuntimeError ? crash(e.error) : showError(e.message)));
   window.addEventListener('unhandledrejection', (e) => showError(errorText(e.reason)));
   await loadCore();
+  wireViews();
   const app = new App();
   const clock = new Clock(app);
   wireTransport(app, clock);
+  wireScrub(app, clock);
+  wireProjector(app);
   for (const [k, c] of app.canvases.entries()) wireDrag(app, c, k);
+  for (const [k, c] of app.sideCanvases.entries()) wireSideDrag(app, c, k);
+  const teach: Teaching = {
+    inspector: new Inspector(app),
+    plots: new LawPlots(app),
+    guide: new GuidePanel(app, clock),
+    help: new Help(app),
+    announcer: new Announcer(app),
+  };
+  new Keyboard(app, clock, teach.inspector, () => teach.help.open());
   applyUrl(app, clock, location.search);
   let fuzzer: Fuzzer | null = null;
-  window.dffp = makeApi(app, clock, () => fuzzer);
+  window.dffp = makeApi(app, clock, teach, () => fuzzer);
   requestAnimationFrame(clock.frame);
   const seed = fuzzSeed(location.search);
-  if (seed !== null) fuzzer = new Fuzzer(seed);
+  if (seed !== null) fuzzer = new Fuzzer(seed, () => teach.help.closeAll());
   document.documentElement.dataset.ready = 'true';
 }
 

@@ -1,11 +1,12 @@
 // The figures under each pane (time, overhead against the no-avoidance baseline, minimum
-// separation, possible collisions, status) and the line that compares the panes.
+// separation, possible collisions, status) and the line that compares the panes. A figure below
+// the collision distance is bold, red and marked ⚠ (not colour alone).
 
 import { byId } from './dom';
+import { shortName } from './names';
 import type { Lab } from './sim';
 import type { RunReport } from './types';
 
-const NAMES = { none: 'No avoidance', ffp: 'FFP', dffp: 'D-FFP' } as const;
 
 function fmt(v: number | null | undefined, d = 2): string {
   return v === null || v === undefined || !Number.isFinite(v) ? '—' : v.toFixed(d);
@@ -28,11 +29,11 @@ export function renderMetrics(lab: Lab, safety: number): void {
     box.innerHTML =
       `<span><b>Time</b><span data-m="time">${fmt(elapsed, 1)}</span> s</span>` +
       `<span><b>Overhead</b><span data-m="overhead">${over}</span> s</span>` +
-      `<span><b>Min separation</b><span data-m="minsep" class="${min !== null && min < safety ? 'bad' : ''}">${fmt(min)}</span> m</span>` +
-      `<span><b>Possible collisions</b><span data-m="collisions" class="${r.possible_collisions ? 'bad' : ''}">${r.possible_collisions}</span></span>` +
+      `<span><b>Min separation</b><span data-m="minsep" class="${min !== null && min < safety ? 'bad' : ''}">${fmt(min)}</span> m${min !== null && min < safety ? ' <span class="warn" aria-label="below the collision distance">⚠</span>' : ''}</span>` +
+      `<span><b>Possible collisions</b><span data-m="collisions" class="${r.possible_collisions ? 'bad' : ''}">${r.possible_collisions}</span>${r.possible_collisions ? ' <span class="warn" aria-hidden="true">⚠</span>' : ''}</span>` +
       `<span><b>Status</b><span data-m="status">${finished ? 'finished' : timedOut ? 'time limit — not finished' : 'flying'}</span></span>`;
   });
-  byId('compare').textContent = compareLine(lab.panes.map((p) => p.report!), lab.panes.map((p) => NAMES[p.protocol]), base);
+  byId('compare').textContent = compareLine(lab.panes.map((p) => p.report!), lab.panes.map((p) => shortName(p.protocol)), base);
 }
 
 function compareLine(reports: RunReport[], names: string[], base: number | null): string {

@@ -2,12 +2,14 @@
 // every number comes from the WASM core; the per-frame state is a view into its memory.
 
 import { core, wasmMemory } from './core';
-import { STATE, STATUS, type Params, type ProtocolName, type RunReport, type Scenario } from './types';
+import { decodeInspection } from './inspect';
+import { STATE, STATUS, type Inspection, type Params, type ProtocolName, type RunReport, type Scenario } from './types';
 
 /** The protocols of the two panes, left to right, when nothing else is asked. */
 export const DEFAULT_PROTOCOLS: ProtocolName[] = ['ffp', 'dffp'];
 
-/** One trail point per this many physics steps (0.1 s of flight at 0.02 s). */
+/** One trail point per this many physics steps (0.1 s of flight at 0.02 s), at the steps that
+ * are multiples of it, so a replay after stepping back lands on the same points. */
 const TRAIL_EVERY_STEPS = 5;
 /** Trail points kept per pane, all drones together: the bound holds whatever the run's length,
  * its drone count or any parameter, so a long run cannot grow the page's memory. */
@@ -15,10 +17,16 @@ const TRAIL_BUDGET = 240_000;
 /** ... and at most this many per drone (10 minutes at one point per 0.1 s). */
 const TRAIL_MAX_PER_DRONE = 6000;
 
-/** The recent positions of one drone, a fixed-size ring (metres). */
+/** The recent track of one drone, a fixed-size ring: where it was (m), its D-FFP virtual
+ * limits (m) and the physics step of each point, so that after stepping back only the points
+ * up to now are drawn. */
 export class Trail {
   readonly xs: Float64Array;
   readonly ys: Float64Array;
+  readonly zs: Float64Array;
+  readonly floors: Float64Array;
+  readonly ceilings: Float64Array;
+  readonly ticks: Float64Array;
   /** Points stored (at most the capacity). */
   length = 0;
   /** Where the next point goes. */
@@ -27,21 +35,51 @@ export class Trail {
   constructor(capacity: number) {
     this.xs = new Float64Array(capacity);
     this.ys = new Float64Array(capacity);
+    this.zs = new Float64Array(capacity);
+    this.floors = new Float64Array(capacity);
+    this.ceilings = new Float64Array(capacity);
+    this.ticks = new Float64Array(capacity);
   }
 
-  push(x: number, y: number): void {
+  /** Adds the point of step `tick` unless the trail already goes that far (a replay). */
+  push(tick: number, x: number, y: number, z: number, floor: number, ceiling: number): void {
     const cap = this.xs.length;
     if (cap === 0) return;
-    this.xs[this.head] = x;
-    this.ys[this.head] = y;
-    this.head = (this.head + 1) % cap;
+    if (this.length > 0 && this.ticks[this.at(this.length - 1)]! >= tick) return;
+    const h = this.head;
+    this.xs[h] = x;
+    this.ys[h] = y;
+    this.zs[h] = z;
+    this.floors[h] = floor;
+    this.ceilings[h] = ceiling;
+    this.ticks[h] = tick;
+    this.head = (h + 1) % cap;
     if (this.length < cap) this.length++;
   }
 
-  /** Index into xs/ys of the k-th oldest point stored. */
+  /** Index into the arrays of the k-th oldest point stored. */
   at(k: number): number {
     const cap = this.xs.length;
     return (this.head - this.length + k + cap) % cap;
+  }
+
+  /** How many of the oldest points are at or before step `tick` (the ones drawn then). */
+  countUpTo(tick: number): number {
+    let lo = 0, hi = this.length;
+    while (lo < hi) {
+      const mid = (lo + hi) >> 1;
+      if (this.ticks[this.at(mid)]! <= tick) lo = mid + 1;
+      else hi = mid;
+    }
+    return lo;
+  }
+
+  /** Forgets the points after step `tick` (the recorded future was rewritten). */
+  truncateAfter(tick: number): void {
+    const keep = this.countUpTo(tick);
+    const cap = this.xs.length;
+    this.head = (this.head - (this.length - keep) + cap) % cap;
+    this.length = keep;
   }
 
   clear(): void {
@@ -85,13 +123,24 @@ export class Pane {
     }
   }
 
+  /** Physics steps taken. */
+  get tick(): number {
+    return this.sim.tick();
+  }
+
   recordTrail(): void {
     const st = this.state;
+    const tick = this.tick;
     for (let i = 0; i < this.n; i++) {
       const o = i * STATE.STRIDE;
       if (st[o + STATE.STATUS] === STATUS.Landed) continue;
-      this.trails[i]!.push(st[o + STATE.X]!, st[o + STATE.X + 1]!);
+      this.trails[i]!.push(tick, st[o + STATE.X]!, st[o + STATE.X + 1]!, st[o + STATE.X + 2]!, st[o + STATE.FLOOR]!, st[o + STATE.CEILING]!);
     }
+  }
+
+  /** Drone `i`'s last control step taken apart (see inspect.ts), or null when it has none. */
+  inspect(i: number, ids: string[]): Inspection | null {
+    return decodeInspection(this.sim.inspect(i), ids, this.sim.dt());
   }
 
   free(): void {
@@ -108,14 +157,22 @@ export class Lab {
   /** The no-avoidance mission time, s, once a worker has flown it (null while it flies, or
    * if even that run does not finish). */
   baseline: number | null = null;
-  stepsDone = 0;
   /** The drone held by a pointer or the keyboard, if any, and where. */
   held: { index: number; x: number; y: number; z: number } | null = null;
+  /** Whether anything was done by hand since the load (a drag, new parameters): the run then
+   * differs from the one `dffp run` flies. */
+  touched = false;
+  /** Called when an input in the past rewrote the recorded future (the trails were cut). */
+  onRewrite: (() => void) | null = null;
+  /** Called each time the trails take a point (every 0.1 s of flight), for the chart. */
+  onSample: (() => void) | null = null;
+  readonly ids: string[];
 
   constructor(scenario: Scenario, params: Params, seed: number, protocols: ProtocolName[] = DEFAULT_PROTOCOLS) {
     this.scenario = scenario;
     this.params = params;
     this.seed = seed;
+    this.ids = scenario.drones.map((d) => d.id);
     const made: Pane[] = [];
     try {
       for (const p of protocols) made.push(new Pane(p, scenario, params, seed));
@@ -139,6 +196,16 @@ export class Lab {
     return this.panes[0]!.sim.time();
   }
 
+  /** Physics steps taken (every pane is at the same step). */
+  get tick(): number {
+    return this.panes[0]!.tick;
+  }
+
+  /** The furthest physics step recorded: the time slider's end. */
+  get horizon(): number {
+    return Math.max(...this.panes.map((p) => p.sim.horizon()));
+  }
+
   get done(): boolean {
     return this.panes.every((p) => p.sim.done());
   }
@@ -151,15 +218,50 @@ export class Lab {
         if (this.held) p.sim.stepAlways(1);
         else p.sim.step(1);
       }
-      this.stepsDone++;
-      if (this.stepsDone % TRAIL_EVERY_STEPS === 0) {
+      if (this.tick % TRAIL_EVERY_STEPS === 0) {
         for (const p of this.panes) {
           p.refresh();
           p.recordTrail();
         }
+        this.onSample?.();
       }
     }
     for (const p of this.panes) p.refresh();
+  }
+
+  /** Goes to physics step `tick` of the recorded run in every pane. Back: the core flies the
+   * run again to there (the trails keep their points and are drawn up to now). Forward: the
+   * panes step there, replaying the record, so the trails get the points in between. */
+  seek(tick: number): void {
+    this.drop();
+    const t = Math.max(0, Math.round(tick));
+    if (t >= this.tick) {
+      this.step(t - this.tick);
+      return;
+    }
+    for (const p of this.panes) {
+      p.sim.seek(t);
+      p.refresh();
+    }
+  }
+
+  /** After an input: if it came in the past, the recorded future is gone, and so are the
+   * trail points after now. */
+  private afterInput(): void {
+    this.touched = true;
+    const now = this.tick;
+    if (this.panes.every((p) => p.sim.horizon() <= now)) {
+      let cut = false;
+      for (const p of this.panes) {
+        for (const t of p.trails) {
+          if (t.length && t.ticks[t.at(t.length - 1)]! > now) {
+            t.truncateAfter(now);
+            cut = true;
+          }
+        }
+      }
+      if (cut) this.onRewrite?.();
+    }
   }
 
   /** Holds drone `index` at (x, y) m at its altitude, or at (x, y, z) when z is given. */
@@ -179,6 +281,7 @@ export class Lab {
       p.sim.holdAt(this.held.index, x, y, this.held.z);
       p.refresh();
     }
+    this.afterInput();
   }
 
   drop(): void {
@@ -188,11 +291,13 @@ export class Lab {
       p.refresh();
     }
     this.held = null;
+    this.afterInput();
   }
 
   setParams(params: Params): void {
     for (const p of this.panes) p.sim.setParams(params);
     this.params = params;
+    this.afterInput();
   }
 
   updateReports(): void {

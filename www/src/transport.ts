@@ -1,5 +1,6 @@
-// The header and transport controls: play, step, speed, reset, run to end, the drawing options,
-// random missions, opening or dropping a scenario file, and the space bar.
+// The header and transport controls: play, step, speed, reset, run to end, fit and follow, the
+// drawing options, random missions, opening or dropping a scenario file. The keys are in
+// keyboard.ts, the time slider and the step back in scrub.ts.
 
 import { MAX_PAGE_DRONES, type App } from './app';
 import type { Clock } from './clock';
@@ -44,13 +45,13 @@ export function wireTransport(app: App, clock: Clock): void {
     e.preventDefault();
     void openFile(app, f);
   });
-  document.addEventListener('keydown', (e) => {
-    const t = e.target;
-    if (t instanceof HTMLInputElement || t instanceof HTMLSelectElement || t instanceof HTMLTextAreaElement) return;
-    if (e.key === ' ' && !(t instanceof HTMLButtonElement)) {
-      e.preventDefault();
-      clock.setRunning(!clock.running);
-    }
+  byId('fit').addEventListener('click', () => app.fit());
+  const follow = byId('follow');
+  follow.addEventListener('click', () => {
+    app.follow = !app.follow;
+    if (app.follow && app.selected === null) app.select(app.reference());
+    follow.setAttribute('aria-pressed', String(app.follow));
+    app.draw();
   });
 }
 

@@ -843,6 +843,9 @@ export const LAW = {
   FULL_DFFP: 6,
 } as const;
 
+/** The thesis's table 5.1 (ArduSim, src/experiments/thesis.rs): no-avoidance time, overheads, minimum distances (s, m). */
+export const THESIS_TABLE_5_1 = [{"scenario":"CR90","min_time_s":46.45,"ffp_overhead_s":27.07,"ffp_min_m":62.62,"dffp_overhead_s":5.8,"dffp_min_m":20.79},{"scenario":"SD45","min_time_s":45.05,"ffp_overhead_s":34.07,"ffp_min_m":92.52,"dffp_overhead_s":10.21,"dffp_min_m":22.13},{"scenario":"OD45","min_time_s":44.85,"ffp_overhead_s":24.87,"ffp_min_m":26.57,"dffp_overhead_s":4.21,"dffp_min_m":12.08},{"scenario":"HO","min_time_s":45.09,"ffp_overhead_s":16.02,"ffp_min_m":20.68,"dffp_overhead_s":3.57,"dffp_min_m":13.87},{"scenario":"TO","min_time_s":155.77,"ffp_overhead_s":23.27,"ffp_min_m":11.02,"dffp_overhead_s":14.91,"dffp_min_m":64.31}] as const;
+
 /** Absent values in the flat records (src/layout.rs). */
 export const NONE = -1;
 

@@ -1,0 +1,269 @@
+// The keyboard: the shortcuts (one list, which the help dialog prints too), and PhET's keyboard
+// drag. Each pane has one focusable button per drone, laid over the drone (a "parallel DOM":
+// the canvas itself is a picture to assistive technology); Tab or a number key selects one,
+// the arrow keys move it in both panes as a pointer would (held while the key is down, released
+// with it), Page Up and Page Down lift and lower it.
+
+import type { App } from './app';
+import type { Clock } from './clock';
+import { byId } from './dom';
+import type { Inspector } from './inspector';
+import { STATE, STATUS } from './types';
+
+/** Drones get their own focusable button up to this many per pane; beyond it the pane canvas
+ * takes the focus and the number keys 1 to 9 pick drones. */
+export const MAX_DRONE_KEYS = 24;
+/** One arrow press moves a drone this far, m (Shift: a fifth of it). */
+const KEY_STEP_M = 5;
+/** One Page Up / Page Down moves it this far, m. */
+const KEY_STEP_Z_M = 2;
+/** One [ or ] zooms by this factor; Shift+arrow pans this many px. */
+const KEY_ZOOM = 1.25;
+const KEY_PAN_PX = 40;
+
+export interface Shortcut {
+  keys: string;
+  does: string;
+}
+
+/** What the keys do, for the help dialog (the handler below is the one place that does it). */
+export const SHORTCUTS: Shortcut[] = [
+  { keys: 'Space', does: 'play / pause' },
+  { keys: '→', does: 'one control period forward (0.2 s)' },
+  { keys: '←', does: 'one control period back' },
+  { keys: 'r', does: 'reset to t = 0' },
+  { keys: '1 – 6', does: 'the scenarios CR90, SD45, OD45, HO, TO, 3D' },
+  { keys: '+ / −', does: 'faster / slower' },
+  { keys: 'i', does: 'open or close the step inspector' },
+  { keys: 'f', does: 'fit the view to the scenario' },
+  { keys: '[ / ]', does: 'zoom out / in (also the mouse wheel or a pinch)' },
+  { keys: 'Shift + arrows', does: 'pan (also a drag on empty ground)' },
+  { keys: '?', does: 'this help' },
+  { keys: 'Tab', does: 'to a drone in a pane (or a number key 1 – 9 while a pane has the focus)' },
+  { keys: 'arrows', does: 'on a drone: move it, in both panes (Shift: 1 m steps)' },
+  { keys: 'Page Up / Down', does: 'on a drone: lift / lower it' },
+  { keys: 'Escape', does: 'close a dialog; stop inspecting' },
+];
+
+function typing(t: EventTarget | null): boolean {
+  return t instanceof HTMLInputElement || t instanceof HTMLSelectElement || t instanceof HTMLTextAreaElement || (t instanceof HTMLElement && t.isContentEditable);
+}
+
+export class Keyboard {
+  private readonly app: App;
+  private readonly clock: Clock;
+  private readonly inspector: Inspector;
+  private readonly help: () => void;
+  private readonly groups: HTMLElement[];
+  private keys: HTMLButtonElement[][] = [];
+  /** The arrow keys down now, while a drone is held by the keyboard. */
+  private down = new Set<string>();
+
+  constructor(app: App, clock: Clock, inspector: Inspector, help: () => void) {
+    this.app = app;
+    this.clock = clock;
+    this.inspector = inspector;
+    this.help = help;
+    this.groups = Array.from(document.querySelectorAll<HTMLElement>('.pane .drone-keys'));
+    document.addEventListener('keydown', (e) => this.keydown(e));
+    document.addEventListener('keyup', (e) => this.keyup(e));
+    window.addEventListener('blur', () => this.release());
+    app.on('loaded', () => this.build());
+    app.on('frame', () => this.place());
+  }
+
+  /** One button per drone per pane (or the canvas as the one tab stop beyond MAX_DRONE_KEYS). */
+  private build(): void {
+    this.release();
+    const lab = this.app.lab;
+    const many = lab.n > MAX_DRONE_KEYS;
+    this.keys = this.groups.map((g, k) => {
+      g.textContent = '';
+      const canvas = this.app.canvases[k];
+      if (canvas) canvas.tabIndex = many ? 0 : -1;
+      if (many) return [];
+      return lab.ids.map((id, i) => {
+        const b = document.createElement('button');
+        b.type = 'button';
+        b.className = 'drone-key';
+        b.dataset.drone = String(i);
+        b.dataset.nofuzz = '';
+        b.setAttribute('aria-label', `${id}: arrows move it, Page Up and Page Down lift and lower it`);
+        b.addEventListener('focus', () => this.app.select(i, k));
+        b.addEventListener('blur', () => this.release());
+        g.append(b);
+        return b;
+      });
+    });
+    this.place();
+  }
+
+  /** Keeps each drone's button over the drone (it shows the focus ring there). */
+  private place(): void {
+    const app = this.app;
+    this.keys.forEach((list, k) => {
+      const p = app.lab.panes[k];
+      const v = app.views[k];
+      if (!p || !v) return;
+      list.forEach((b, i) => {
+        const o = i * STATE.STRIDE;
+        const gone = p.state[o + STATE.STATUS] === STATUS.Landed;
+        b.hidden = gone;
+        b.style.transform = `translate(${v.sx(p.state[o + STATE.X]!) - 16}px, ${v.sy(p.state[o + STATE.X + 1]!) - 16}px)`;
+      });
+    });
+  }
+
+  /** The pane the focus is in, or -1. */
+  private focusPane(): number {
+    const a = document.activeElement;
+    if (!(a instanceof HTMLElement)) return -1;
+    const fig = a.closest<HTMLElement>('.pane');
+    return fig ? Number(fig.dataset.pane) : -1;
+  }
+
+  /** The drone the keyboard moves: the focused drone's button, or the selection when a pane
+   * canvas has the focus (many drones). */
+  private focusDrone(): number | null {
+    const a = document.activeElement;
+    if (a instanceof HTMLElement && a.dataset.drone !== undefined) return Number(a.dataset.drone);
+    if (a instanceof HTMLCanvasElement && this.focusPane() >= 0) return this.app.selected;
+    return null;
+  }
+
+  private release(): void {
+    this.down.clear();
+    if (this.app.lab?.held) {
+      this.app.lab.drop();
+      this.app.draw();
+    }
+  }
+
+  private moveDrone(i: number, dx: number, dy: number, dz: number): void {
+    const lab = this.app.lab;
+    const st = lab.panes[0]!.state;
+    const o = i * STATE.STRIDE;
+    if (st[o + STATE.STATUS] === STATUS.Landed) return;
+    if (!lab.held || lab.held.index !== i) {
+      lab.drop();
+      lab.grab(i, st[o + STATE.X]!, st[o + STATE.X + 1]!, st[o + STATE.X + 2]!);
+    }
+    const h = lab.held!;
+    lab.moveHeld(h.x + dx, h.y + dy, Math.max(0, h.z + dz));
+    this.app.draw();
+  }
+
+  private keydown(e: KeyboardEvent): void {
+    if (e.ctrlKey || e.metaKey || e.altKey || typing(e.target)) return;
+    const app = this.app;
+    const drone = this.focusDrone();
+    const key = e.key;
+    const arrows: Record<string, [number, number]> = { ArrowUp: [0, 1], ArrowDown: [0, -1], ArrowLeft: [-1, 0], ArrowRight: [1, 0] };
+    if (drone !== null && (key in arrows || key === 'PageUp' || key === 'PageDown')) {
+      e.preventDefault();
+      const step = e.shiftKey ? KEY_STEP_M / 5 : KEY_STEP_M;
+      const [ax, ay] = arrows[key] ?? [0, 0];
+      const dz = key === 'PageUp' ? KEY_STEP_Z_M : key === 'PageDown' ? -KEY_STEP_Z_M : 0;
+      this.down.add(key);
+      this.moveDrone(drone, ax * step, ay * step, dz);
+      return;
+    }
+    const pane = this.focusPane();
+    if (/^[1-9]$/.test(key) && pane >= 0) {
+      // In a pane the number keys pick drones.
+      const i = Number(key) - 1;
+      if (i < app.lab.n) {
+        e.preventDefault();
+        const b = this.keys[pane]?.[i];
+        if (b) b.focus();
+        else app.select(i, pane);
+      }
+      return;
+    }
+    // A button or link takes its own Space and Enter, except a drone's (it has no action).
+    const onControl = e.target instanceof HTMLButtonElement && e.target.dataset.drone === undefined;
+    const v = app.views[Math.max(0, pane)]!;
+    let done = true;
+    switch (key) {
+      case ' ':
+        if (onControl) return;
+        this.clock.setRunning(!this.clock.running);
+        break;
+      case 'ArrowRight':
+      case 'ArrowLeft':
+      case 'ArrowUp':
+      case 'ArrowDown':
+        if (e.shiftKey) {
+          const [ax, ay] = arrows[key]!;
+          v.panBy(-ax * KEY_PAN_PX, ay * KEY_PAN_PX);
+          app.userView = true;
+          app.syncViews(Math.max(0, pane));
+        } else if (key === 'ArrowRight') {
+          this.clock.setRunning(false);
+          this.clock.stepControl();
+        } else if (key === 'ArrowLeft') this.clock.stepBack();
+        else done = false;
+        break;
+      case 'r':
+        app.load(app.lab.scenario);
+        break;
+      case '+':
+      case '=':
+        this.clock.changeSpeed(1);
+        break;
+      case '-':
+      case '−':
+        this.clock.changeSpeed(-1);
+        break;
+      case 'i':
+        this.inspector.toggle();
+        break;
+      case 'f':
+        app.fit();
+        break;
+      case '[':
+      case ']':
+        v.zoomAt(key === ']' ? KEY_ZOOM : 1 / KEY_ZOOM, v.width / 2, v.height / 2);
+        app.userView = true;
+        app.syncViews(Math.max(0, pane));
+        break;
+      case '?':
+        this.help();
+        break;
+      case 'Escape':
+        if (app.selected !== null) app.select(null);
+        else done = false;
+        break;
+      default:
+        if (/^[1-6]$/.test(key)) {
+          const b = document.querySelectorAll<HTMLButtonElement>('#scenarios button')[Number(key) - 1];
+          if (b) b.click();
+        } else done = false;
+    }
+    if (done) e.preventDefault();
+  }
+
+  private keyup(e: KeyboardEvent): void {
+    if (!this.down.has(e.key)) return;
+    this.down.delete(e.key);
+    // The drone is let go when the last movement key is released, as a pointer is lifted.
+    if (this.down.size === 0) this.release();
+  }
+}
+
+/** The help dialog's shortcut table. */
+export function fillShortcuts(): void {
+  const body = byId('shortcuts').querySelector('tbody');
+  if (!body) return;
+  body.textContent = '';
+  for (const s of SHORTCUTS) {
+    const tr = document.createElement('tr');
+    const th = document.createElement('th');
+    th.scope = 'row';
+    th.textContent = s.keys;
+    const td = document.createElement('td');
+    td.textContent = s.does;
+    tr.append(th, td);
+    body.append(tr);
+  }
+}

@@ -1,0 +1,30 @@
+// Projector mode: full screen where the browser allows it, larger type and strokes, the
+// controls out of the way until the pointer or the focus goes to them. Esc (or the button)
+// leaves it.
+
+import type { App } from './app';
+import { byId } from './dom';
+
+/** Lines and labels in the panes are drawn this much larger. */
+const PROJECTOR_SCALE = 1.6;
+
+export function wireProjector(app: App): void {
+  const b = byId('projector');
+  const set = (on: boolean) => {
+    document.body.classList.toggle('projector', on);
+    b.setAttribute('aria-pressed', String(on));
+    app.opt.scale = on ? PROJECTOR_SCALE : 1;
+    const el = document.documentElement;
+    if (on && !document.fullscreenElement && el.requestFullscreen) el.requestFullscreen().catch(() => undefined);
+    if (!on && document.fullscreenElement) document.exitFullscreen().catch(() => undefined);
+    // The layout changes size: the canvases follow on the next frame.
+    requestAnimationFrame(() => app.resize(false));
+  };
+  b.addEventListener('click', () => set(!document.body.classList.contains('projector')));
+  document.addEventListener('fullscreenchange', () => {
+    if (!document.fullscreenElement && document.body.classList.contains('projector')) set(false);
+  });
+  document.addEventListener('keydown', (e) => {
+    if (e.key === 'Escape' && document.body.classList.contains('projector')) set(false);
+  });
+}

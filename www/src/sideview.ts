@@ -1,0 +1,268 @@
+// The side view under each pane: altitude against the distance along one drone's track (the
+// selected drone, else the first that avoids), every drone projected onto that vertical plane.
+//
+// Why along-track rather than altitude over time (the thesis's figure 5.8): the obstacles are
+// in the same picture as the climb they cause, so the 3D scenario shows the D-FFP drone going
+// over the first climber and under the descender, inside its virtual floor and ceiling; at its
+// near-constant speed the along-track axis is figure 5.8's time axis too. And a drone can be
+// dragged up and down where it is drawn. The selected D-FFP drone's virtual floor and ceiling
+// are drawn now (a band round it) and as they were along its track (dashed).
+
+import { COLOURS, OI, type DrawOptions } from './render';
+import type { Pane } from './sim';
+import { STATE, STATUS, type Params, type Scenario } from './types';
+
+/** Drones further than this from the plane, m, are drawn faint: they are not on this track. */
+const OFF_PLANE_M = 120;
+/** The band of the current virtual limits reaches this far along the track each side, m. */
+const BAND_HALF_M = 80;
+const MARGIN = { left: 40, right: 10, top: 22, bottom: 18 };
+
+interface Axis {
+  ox: number;
+  oy: number;
+  /** Unit vector along the track (east, north). */
+  ux: number;
+  uy: number;
+}
+
+function axisOf(scenario: Scenario, i: number): Axis {
+  const tryDrone = (k: number): Axis | null => {
+    const r = scenario.drones[k]?.route;
+    if (!r || r.length < 2) return null;
+    const a = r[0]!, b = r[r.length - 1]!;
+    const dx = b[0] - a[0], dy = b[1] - a[1], len = Math.hypot(dx, dy);
+    return len > 1e-6 ? { ox: a[0], oy: a[1], ux: dx / len, uy: dy / len } : null;
+  };
+  const first = scenario.drones.findIndex((d) => d.avoids);
+  const r0 = scenario.drones[0]?.route[0] ?? [0, 0, 0];
+  return tryDrone(i) ?? tryDrone(Math.max(0, first)) ?? { ox: r0[0], oy: r0[1], ux: 0, uy: 1 };
+}
+
+export class SideView {
+  private axis: Axis = { ox: 0, oy: 0, ux: 0, uy: 1 };
+  private s0 = 0;
+  private s1 = 1;
+  private zTop = 60;
+  private width = 1;
+  private height = 1;
+
+  /** Along-track distance and cross-track offset (to the right) of a world point, m. */
+  project(x: number, y: number): { s: number; c: number } {
+    const a = this.axis, dx = x - a.ox, dy = y - a.oy;
+    return { s: dx * a.ux + dy * a.uy, c: dx * a.uy - dy * a.ux };
+  }
+
+  /** The world point at along-track `s` and cross-track `c`, m. */
+  unproject(s: number, c: number): { x: number; y: number } {
+    const a = this.axis;
+    return { x: a.ox + a.ux * s + a.uy * c, y: a.oy + a.uy * s - a.ux * c };
+  }
+
+  private px(s: number): number {
+    return MARGIN.left + ((s - this.s0) / (this.s1 - this.s0)) * (this.width - MARGIN.left - MARGIN.right);
+  }
+
+  private py(z: number): number {
+    return this.height - MARGIN.bottom - (z / this.zTop) * (this.height - MARGIN.top - MARGIN.bottom);
+  }
+
+  /** Screen point (CSS px in the side canvas) of a world point. */
+  toScreen(x: number, y: number, z: number): { x: number; y: number } {
+    return { x: this.px(this.project(x, y).s), y: this.py(z) };
+  }
+
+  /** Along-track distance and altitude (m) under a screen point. */
+  fromScreen(px: number, py: number): { s: number; z: number } {
+    const s = this.s0 + ((px - MARGIN.left) / (this.width - MARGIN.left - MARGIN.right)) * (this.s1 - this.s0);
+    const z = ((this.height - MARGIN.bottom - py) / (this.height - MARGIN.top - MARGIN.bottom)) * this.zTop;
+    return { s, z };
+  }
+
+  /** Index of the live drone drawn nearest to (px, py) within `radius` px, or -1. */
+  nearest(pane: Pane, px: number, py: number, radius: number): number {
+    const st = pane.state;
+    let best = -1, bestD = radius;
+    for (let i = 0; i < pane.n; i++) {
+      const o = i * STATE.STRIDE;
+      if (st[o + STATE.STATUS] === STATUS.Landed) continue;
+      const p = this.toScreen(st[o + STATE.X]!, st[o + STATE.X + 1]!, st[o + STATE.X + 2]!);
+      const d = Math.hypot(p.x - px, p.y - py);
+      if (d <= bestD) {
+        bestD = d;
+        best = i;
+      }
+    }
+    return best;
+  }
+
+  /** Fits the axis to drone `ref`'s track and the ranges to every route. */
+  private layout(scenario: Scenario, ref: number, width: number, height: number): void {
+    this.axis = axisOf(scenario, ref);
+    this.width = width;
+    this.height = height;
+    let s0 = Infinity, s1 = -Infinity, z1 = 0;
+    for (const d of scenario.drones) {
+      for (const p of d.route) {
+        const { s } = this.project(p[0], p[1]);
+        s0 = Math.min(s0, s);
+        s1 = Math.max(s1, s);
+        z1 = Math.max(z1, p[2]);
+      }
+    }
+    const pad = Math.max(20, (s1 - s0) * 0.04);
+    this.s0 = s0 - pad;
+    this.s1 = Math.max(s0 + 1, s1) + pad;
+    this.zTop = Math.max(60, Math.ceil((z1 + 15) / 10) * 10);
+  }
+
+  draw(
+    ctx: CanvasRenderingContext2D,
+    pane: Pane,
+    scenario: Scenario,
+    width: number,
+    height: number,
+    ref: number,
+    params: Params,
+    opt: DrawOptions,
+  ): void {
+    this.layout(scenario, ref, width, height);
+    const lw = opt.scale;
+    const st = pane.state;
+    ctx.fillStyle = '#fbfbf8';
+    ctx.fillRect(0, 0, width, height);
+    // Altitude grid, labelled every 10 or 20 m.
+    const stepZ = this.zTop > 100 ? 20 : 10;
+    ctx.font = `${Math.round(10 * lw)}px system-ui, sans-serif`;
+    for (let z = 0; z <= this.zTop; z += stepZ) {
+      const y = this.py(z);
+      ctx.strokeStyle = z === 0 ? '#8a6d3b' : '#e6e6df';
+      ctx.lineWidth = z === 0 ? 2 : 1;
+      ctx.beginPath();
+      ctx.moveTo(MARGIN.left, y);
+      ctx.lineTo(width - MARGIN.right, y);
+      ctx.stroke();
+      ctx.fillStyle = '#555';
+      ctx.fillText(`${z} m`, 4, y + 3);
+    }
+    const hScale = (width - MARGIN.left - MARGIN.right) / (this.s1 - this.s0);
+    const vScale = (height - MARGIN.top - MARGIN.bottom) / this.zTop;
+    const id = scenario.drones[ref]?.id ?? '';
+    ctx.fillStyle = '#222';
+    ctx.font = `${Math.round(11 * lw)}px system-ui, sans-serif`;
+    const note = pane.protocol === 'ffp' ? ' — FFP pushes only sideways' : '';
+    ctx.fillText(`Side view along ${id}'s track → (altitude ×${(vScale / hScale).toFixed(1)})${note}`, MARGIN.left, 14);
+
+    // Everything below stays inside the plot (the limits start at 10 and 120 m, off the top).
+    ctx.save();
+    ctx.beginPath();
+    ctx.rect(MARGIN.left, MARGIN.top - 4, width - MARGIN.left - MARGIN.right, height - MARGIN.top - MARGIN.bottom + 8);
+    ctx.clip();
+    const faint = (i: number) => {
+      const o = i * STATE.STRIDE;
+      return Math.abs(this.project(st[o + STATE.X]!, st[o + STATE.X + 1]!).c) > OFF_PLANE_M;
+    };
+    // Altitude traces up to now.
+    if (opt.trails) {
+      const now = pane.tick;
+      for (let i = 0; i < pane.n; i++) {
+        const t = pane.trails[i]!;
+        const upTo = t.countUpTo(now);
+        if (upTo < 2) continue;
+        ctx.globalAlpha = faint(i) ? 0.3 : 1;
+        ctx.strokeStyle = COLOURS[i % COLOURS.length]!;
+        ctx.lineWidth = 1.5 * lw;
+        ctx.beginPath();
+        for (let k = 0; k < upTo; k++) {
+          const j = t.at(k);
+          const p = this.toScreen(t.xs[j]!, t.ys[j]!, t.zs[j]!);
+          if (k === 0) ctx.moveTo(p.x, p.y);
+          else ctx.lineTo(p.x, p.y);
+        }
+        ctx.stroke();
+        ctx.globalAlpha = 1;
+      }
+    }
+    // The reference drone's virtual limits (D-FFP only): as they were, dashed, and now, a band.
+    const o = ref * STATE.STRIDE;
+    const refLive = ref < pane.n && st[o + STATE.STATUS] !== STATUS.Landed && st[o + STATE.AVOIDS] === 1;
+    if (pane.protocol === 'dffp' && refLive) {
+      const t = pane.trails[ref]!;
+      const upTo = t.countUpTo(pane.tick);
+      ctx.strokeStyle = OI.vermillion;
+      ctx.lineWidth = 1.5 * lw;
+      ctx.setLineDash([5, 4]);
+      for (const arr of [t.floors, t.ceilings]) {
+        ctx.beginPath();
+        for (let k = 0; k < upTo; k++) {
+          const j = t.at(k);
+          const p = this.toScreen(t.xs[j]!, t.ys[j]!, arr[j]!);
+          if (k === 0) ctx.moveTo(p.x, p.y);
+          else ctx.lineTo(p.x, p.y);
+        }
+        ctx.stroke();
+      }
+      ctx.setLineDash([]);
+      const { s } = this.project(st[o + STATE.X]!, st[o + STATE.X + 1]!);
+      const floor = st[o + STATE.FLOOR]!, ceiling = st[o + STATE.CEILING]!;
+      const x0 = this.px(s - BAND_HALF_M), x1 = this.px(s + BAND_HALF_M);
+      const yc = this.py(Math.min(ceiling, this.zTop)), yf = this.py(floor);
+      ctx.fillStyle = 'rgba(213, 94, 0, 0.08)';
+      ctx.fillRect(x0, yc, x1 - x0, yf - yc);
+      ctx.strokeStyle = OI.vermillion;
+      ctx.lineWidth = 2 * lw;
+      ctx.beginPath();
+      ctx.moveTo(x0, yc);
+      ctx.lineTo(x1, yc);
+      ctx.moveTo(x0, yf);
+      ctx.lineTo(x1, yf);
+      ctx.stroke();
+      ctx.fillStyle = '#8a3300';
+      ctx.font = `${Math.round(10 * lw)}px system-ui, sans-serif`;
+      if (ceiling <= this.zTop) ctx.fillText(`ceiling ${ceiling.toFixed(1)} m`, x1 + 4, yc + 3);
+      ctx.fillText(`floor ${floor.toFixed(1)} m`, x1 + 4, yf + 3);
+    }
+    // The drones, pointing along or against the track.
+    const safety = params.metrics.collision_distance_m;
+    for (let i = 0; i < pane.n; i++) {
+      const q = i * STATE.STRIDE;
+      if (st[q + STATE.STATUS] === STATUS.Landed) continue;
+      const p = this.toScreen(st[q + STATE.X]!, st[q + STATE.X + 1]!, st[q + STATE.X + 2]!);
+      const colour = COLOURS[i % COLOURS.length]!;
+      const h = st[q + STATE.HEADING]!;
+      const dir = Math.sin(h) * this.axis.ux + Math.cos(h) * this.axis.uy >= 0 ? 1 : -1;
+      ctx.globalAlpha = faint(i) ? 0.35 : 1;
+      // The 10 m sphere, stretched by the vertical exaggeration.
+      ctx.strokeStyle = st[q + STATE.VIOLATING] === 1 ? OI.vermillion : 'rgba(0,0,0,0.3)';
+      ctx.lineWidth = (st[q + STATE.VIOLATING] === 1 ? 2.5 : 1) * lw;
+      ctx.beginPath();
+      ctx.ellipse(p.x, p.y, Math.max(2, safety * hScale), Math.max(2, safety * vScale), 0, 0, 2 * Math.PI);
+      ctx.stroke();
+      const size = 7 * lw;
+      ctx.beginPath();
+      ctx.moveTo(p.x + dir * size * 1.3, p.y);
+      ctx.lineTo(p.x - dir * size * 0.8, p.y - size * 0.7);
+      ctx.lineTo(p.x - dir * size * 0.8, p.y + size * 0.7);
+      ctx.closePath();
+      ctx.fillStyle = st[q + STATE.AVOIDS] === 1 ? colour : '#fff';
+      ctx.strokeStyle = st[q + STATE.AVOIDS] === 1 ? '#fff' : colour;
+      ctx.lineWidth = 1.5 * lw;
+      ctx.fill();
+      ctx.stroke();
+      if (i === ref) {
+        ctx.strokeStyle = '#000';
+        ctx.lineWidth = 1.5 * lw;
+        ctx.beginPath();
+        ctx.arc(p.x, p.y, 11 * lw, 0, 2 * Math.PI);
+        ctx.stroke();
+      }
+      if (pane.n <= 12) {
+        ctx.fillStyle = '#333';
+        ctx.font = `${Math.round(10 * lw)}px system-ui, sans-serif`;
+        ctx.fillText(scenario.drones[i]!.id, p.x + 9, p.y - 8);
+      }
+      ctx.globalAlpha = 1;
+    }
+    ctx.restore();
+  }
+}
