@@ -221,19 +221,23 @@ fn tick_from(v: f64) -> Result<u64, JsError> {
 
 #[wasm_bindgen]
 impl Sim {
-    /// `scenario`: a scenario object or a name; `protocol`: none, ffp or dffp; `seed`: a whole
-    /// number from 0 to 2^53 - 1. Resolved exactly as `dffp run` resolves its arguments.
+    /// `scenario`: a scenario object or a name (`random` with `drones`); `protocol`: none, ffp
+    /// or dffp; `seed`: a whole number from 0 to 2^53 - 1. Resolved exactly as `dffp run`
+    /// resolves its arguments: by name, a built-in or random mission is the command line's to
+    /// the bit (an object's numbers cross as JSON text, which may round a 17-digit number).
     #[wasm_bindgen(constructor)]
     pub fn new(
         scenario: JsValue,
         protocol: &str,
         params: JsValue,
         seed: f64,
+        drones: Option<u32>,
     ) -> Result<Sim, JsError> {
         let source: ScenarioSource = from_js(scenario, "scenario")?;
         let params = params_from(params)?;
         let seed = seed_from(Some(seed))?;
-        let r = resolve_run(&source, protocol, Some(params), seed, None).map_err(js_err)?;
+        let drones = drones.map(|d| d as usize);
+        let r = resolve_run(&source, protocol, Some(params), seed, drones).map_err(js_err)?;
         let run = Timeline::new(&r.scenario, r.protocol, &r.params, r.seed).map_err(js_err)?;
         let mut sim = Sim {
             run,

@@ -32,7 +32,7 @@ fn every_scenario_loads_steps_and_reads_back() {
         for protocol in ["ffp", "dffp"] {
             let scenario = get_scenario(name, None, None).unwrap();
             let n = js_sys::Array::from(&get(&scenario, "drones")).length() as usize;
-            let mut sim = Sim::new(scenario, protocol, JsValue::UNDEFINED, 5.0).unwrap();
+            let mut sim = Sim::new(scenario, protocol, JsValue::UNDEFINED, 5.0, None).unwrap();
             let before = sim.state();
             sim.step(500);
             let after = sim.state();
@@ -46,7 +46,7 @@ fn every_scenario_loads_steps_and_reads_back() {
 
 #[wasm_bindgen_test]
 fn drag_holds_a_drone() {
-    let mut sim = Sim::new(JsValue::from_str("CR90"), "dffp", JsValue::UNDEFINED, 5.0).unwrap();
+    let mut sim = Sim::new(JsValue::from_str("CR90"), "dffp", JsValue::UNDEFINED, 5.0, None).unwrap();
     sim.hold(0, 12.0, 34.0).unwrap();
     sim.step(50);
     let s = sim.state();
@@ -78,25 +78,25 @@ fn run_matches_the_native_core() {
 
 #[wasm_bindgen_test]
 fn bad_input_throws_the_core_message() {
-    let e = Sim::new(JsValue::from_str("NOPE"), "dffp", JsValue::UNDEFINED, 5.0).unwrap_err();
+    let e = Sim::new(JsValue::from_str("NOPE"), "dffp", JsValue::UNDEFINED, 5.0, None).unwrap_err();
     assert!(message(e).starts_with("scenario: unknown scenario \"NOPE\""));
-    let e = Sim::new(JsValue::from_str("HO"), "magnet", JsValue::UNDEFINED, 5.0).unwrap_err();
+    let e = Sim::new(JsValue::from_str("HO"), "magnet", JsValue::UNDEFINED, 5.0, None).unwrap_err();
     assert_eq!(
         message(e),
         "protocol: unknown protocol \"magnet\" (expected none, ffp or dffp)"
     );
     let params = js_sys::JSON::parse(r#"{"dffp": {"dir_ratio": 2}}"#).unwrap();
-    let e = Sim::new(JsValue::from_str("HO"), "dffp", params, 5.0).unwrap_err();
+    let e = Sim::new(JsValue::from_str("HO"), "dffp", params, 5.0, None).unwrap_err();
     assert_eq!(
         message(e),
         "params: dffp.dir_ratio: must be between 0 and 1 (got 2)"
     );
     let params = js_sys::JSON::parse(r#"{"dffp": {"alpha": "wide"}}"#).unwrap();
-    let e = Sim::new(JsValue::from_str("HO"), "dffp", params, 5.0).unwrap_err();
+    let e = Sim::new(JsValue::from_str("HO"), "dffp", params, 5.0, None).unwrap_err();
     let m = message(e);
     assert!(m.starts_with("params: dffp.alpha: "), "{m}");
     let bad = js_sys::JSON::parse(r#"{"drones": [{"id": "a", "route": [[0, 0, 40]]}]}"#).unwrap();
-    let e = Sim::new(bad, "dffp", JsValue::UNDEFINED, 5.0).unwrap_err();
+    let e = Sim::new(bad, "dffp", JsValue::UNDEFINED, 5.0, None).unwrap_err();
     assert!(message(e).starts_with("scenario: drones[0].route: needs at least 2 points"));
     match run(js_sys::JSON::parse(r#"{"scenario": "HO", "sneed": 3}"#).unwrap()) {
         Ok(v) => panic!("accepted: {:?}", js_sys::JSON::stringify(&v)),
@@ -109,7 +109,7 @@ fn bad_input_throws_the_core_message() {
     assert!(message(e).contains("at least 1 drone"));
     // Seeds are checked as the command line checks them, not cast.
     for bad in [f64::NAN, -1.0, 2.5] {
-        let e = Sim::new(JsValue::from_str("HO"), "dffp", JsValue::UNDEFINED, bad).unwrap_err();
+        let e = Sim::new(JsValue::from_str("HO"), "dffp", JsValue::UNDEFINED, bad, None).unwrap_err();
         assert!(
             message(e).starts_with("seed: must be a whole number from 0 to 2^53 - 1"),
             "{bad}"

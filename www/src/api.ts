@@ -90,6 +90,7 @@ export function makeApi(app: App, clock: Clock, teach: Teaching, fuzzer: () => F
       jump: (which: string) => teach.guide.jump(which),
       /** The law's plots as drawn: the curves' marks and the inspected obstacles' dots. */
       law: () => ({ halfWidth: teach.plots.curves.halfWidth, floor: teach.plots.curves.floor, reach: teach.plots.curves.reach, dots: teach.plots.dots }),
+      polarToClient: (angle: number, r: number) => teach.plots.polarToClient(angle, r),
       announcements: () => [...teach.announcer.log],
       view: (k: number) => {
         const v = app.views[k]!;

@@ -7,7 +7,7 @@ import { core } from './core';
 import { byId } from './dom';
 import { errorText, showError } from './errors';
 import { baselineKey, getParam, withParam } from './params';
-import { Lab, DEFAULT_PROTOCOLS } from './sim';
+import { Lab, DEFAULT_PROTOCOLS, type ByName } from './sim';
 import { drawPane, ISO_LEVELS, type DrawOptions, type FieldShapes } from './render';
 import { View } from './view';
 import { SideView } from './sideview';
@@ -91,18 +91,24 @@ export class App {
     try {
       const s = core.getScenario(name, drones ?? null, seed ?? this.seed) as Scenario;
       if (seed !== undefined) this.seed = seed;
-      return this.load(s);
+      return this.load(s, { name, drones: name.toLowerCase() === 'random' ? (drones ?? null) : null });
     } catch (e) {
       showError(errorText(e));
       return errorText(e);
     }
   }
 
-  /** Starts a scenario in every pane at t = 0; returns the error shown, if any. */
-  load(s: Scenario): string | null {
+  /** Starts the current scenario again at t = 0, loaded the same way. */
+  reload(): string | null {
+    return this.load(this.lab.scenario, this.lab.by);
+  }
+
+  /** Starts a scenario in every pane at t = 0 (`by`: it was loaded by that name, see
+   * `ByName`); returns the error shown, if any. */
+  load(s: Scenario, by: ByName | null = null): string | null {
     let lab: Lab;
     try {
-      lab = new Lab(s, this.params, this.seed, this.protocols);
+      lab = new Lab(s, this.params, this.seed, this.protocols, by);
     } catch (e) {
       showError(errorText(e));
       return errorText(e);

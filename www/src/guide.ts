@@ -92,7 +92,7 @@ export class GuidePanel {
   momentsNow(): Moments {
     const app = this.app;
     if (!this.moments || this.forGen !== app.generation) {
-      this.moments = keyMoments(app.lab.scenario, app.params, app.lab.seed, app.lab.panes.map((p) => p.protocol));
+      this.moments = keyMoments(app.lab.scenario, app.lab.by, app.params, app.lab.seed, app.lab.panes.map((p) => p.protocol));
       this.forGen = app.generation;
     }
     return this.moments;
@@ -104,7 +104,7 @@ export class GuidePanel {
   jump(which: string): number | null {
     const app = this.app;
     this.clock.setRunning(false);
-    if (app.lab.touched) app.load(app.lab.scenario);
+    if (app.lab.touched) app.reload();
     const m = this.momentsNow();
     let tick: number | null = null;
     if (which === 'lobe' && m.lobe) {
@@ -206,7 +206,12 @@ export class GuidePanel {
     const s = app.lab.scenario;
     const line = byId('result-line');
     Promise.all(
-      app.lab.panes.map((p) => app.pool.call('run', { request: { scenario: s, protocol: p.protocol, params: app.params, seed: app.lab.seed } }) as Promise<RunReport>),
+      app.lab.panes.map((p) => {
+        const by = app.lab.by;
+        const scenario = by ? by.name : s;
+        const request = { scenario, protocol: p.protocol, params: app.params, seed: app.lab.seed, ...(by?.drones ? { drones: by.drones } : {}) };
+        return app.pool.call('run', { request }) as Promise<RunReport>;
+      }),
     ).then(
       (reports) => {
         if (gen !== app.generation) return;

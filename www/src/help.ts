@@ -137,11 +137,9 @@ export class Help {
       this.dismissIntro();
       this.open();
     });
-    this.intro.addEventListener('keydown', (e) => {
-      if (e.key === 'Escape') {
-        e.stopPropagation();
-        this.dismissIntro();
-      }
+    // Escape dismisses the overlay wherever the focus is (it is not modal).
+    document.addEventListener('keydown', (e) => {
+      if (e.key === 'Escape' && !this.intro.hidden) this.dismissIntro();
     });
     this.dialog.addEventListener('close', () => byId('help-open').focus());
     app.on('changed', () => redrawSpecimens(app));

@@ -155,6 +155,8 @@ export class Keyboard {
 
   private keydown(e: KeyboardEvent): void {
     if (e.ctrlKey || e.metaKey || e.altKey || typing(e.target)) return;
+    // An open dialog has the keys (Escape closes it).
+    if (document.querySelector('dialog[open]')) return;
     const app = this.app;
     const drone = this.focusDrone();
     const key = e.key;
@@ -205,7 +207,7 @@ export class Keyboard {
         else done = false;
         break;
       case 'r':
-        app.load(app.lab.scenario);
+        app.reload();
         break;
       case '+':
       case '=':

@@ -1,11 +1,11 @@
 // Key moments of a run: the closest approach in each pane, and the first control step at which
 // a D-FFP lobe (a drone's own or the other's) pushed another drone. Found by flying the run,
-// unattended, in a separate core Sim per protocol: the core is deterministic, so the live panes
-// reach the very same state at the same step (an end-to-end test checks the distance there
+// unattended, in a separate core Sim per protocol made as the panes' are (sim.ts `makeSim`):
+// the core is deterministic, so the live panes reach the very same state at the same step (an end-to-end test checks the distance there
 // against `dffp run`). Computed on demand and kept per scenario, parameters and seed.
 
-import { core } from './core';
 import { decodeInspection } from './inspect';
+import { makeSim, type ByName } from './sim';
 import { STATE, STATUS, type Catch, type Params, type ProtocolName, type Scenario } from './types';
 
 /** Key moments are offered up to this many drones: the search inspects every control step. */
@@ -37,8 +37,8 @@ export interface Moments {
 
 const cache = new Map<string, Moments>();
 
-function flyOne(scenario: Scenario, protocol: ProtocolName, params: Params, seed: number, pane: number, out: Moments): void {
-  const sim = new core.Sim(scenario, protocol, params, seed);
+function flyOne(scenario: Scenario, by: ByName | null, protocol: ProtocolName, params: Params, seed: number, pane: number, out: Moments): void {
+  const sim = makeSim(scenario, by, protocol, params, seed);
   try {
     const n = sim.droneCount();
     const ids = scenario.drones.map((d) => d.id);
@@ -80,13 +80,13 @@ function flyOne(scenario: Scenario, protocol: ProtocolName, params: Params, seed
 }
 
 /** The key moments of `scenario` flown unattended under each pane's protocol. */
-export function keyMoments(scenario: Scenario, params: Params, seed: number, protocols: ProtocolName[]): Moments {
-  const key = JSON.stringify([scenario, params, seed, protocols]);
+export function keyMoments(scenario: Scenario, by: ByName | null, params: Params, seed: number, protocols: ProtocolName[]): Moments {
+  const key = JSON.stringify([scenario, by, params, seed, protocols]);
   const hit = cache.get(key);
   if (hit) return hit;
   const out: Moments = { closest: [], lobe: null };
   protocols.forEach((p, k) => {
-    flyOne(scenario, p, params, seed, k, out);
+    flyOne(scenario, by, p, params, seed, k, out);
   });
   if (cache.size > 20) cache.clear();
   cache.set(key, out);

@@ -205,6 +205,20 @@ export class LawPlots {
       (this.dots.length ? ' Dots: each heard obstacle at its distance; squares: its D-FFP strength γ·max(F1, F2).' : '');
   }
 
+  /** The polar plot's centre and unit radius, CSS px in its canvas. */
+  private polarFrame(): { cx: number; cy: number; R: number } {
+    const w = this.polar.clientWidth, h = this.polar.clientHeight;
+    return { cx: w / 2, cy: h * 0.53, R: Math.min(w * 0.4, h * 0.4) };
+  }
+
+  /** Where the polar plot draws value `r` at signed angle `angle` from the heading, in client
+   * px (for the tests). */
+  polarToClient(angle: number, r: number): { x: number; y: number } {
+    const { cx, cy, R } = this.polarFrame();
+    const b = this.polar.getBoundingClientRect();
+    return { x: b.left + cx + Math.sin(angle) * r * R, y: b.top + cy - Math.cos(angle) * r * R };
+  }
+
   /** The polar plot: F(θ) with the heading up, mirrored (the pattern is symmetric). */
   drawPolar(): void {
     const cv = this.polar;
@@ -218,7 +232,7 @@ export class LawPlots {
     ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
     ctx.fillStyle = '#fff';
     ctx.fillRect(0, 0, w, h);
-    const cx = w / 2, cy = h * 0.53, R = Math.min(w * 0.4, h * 0.4);
+    const { cx, cy, R } = this.polarFrame();
     const at = (angle: number, r: number) => ({ x: cx + Math.sin(angle) * r * R, y: cy - Math.cos(angle) * r * R });
     const c = this.curves;
     // Rings and their values.

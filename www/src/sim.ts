@@ -5,6 +5,19 @@ import { core, wasmMemory } from './core';
 import { decodeInspection } from './inspect';
 import { STATE, STATUS, type Inspection, type Params, type ProtocolName, type RunReport, type Scenario } from './types';
 
+/** A scenario loaded by name (a built-in, or `random` with its drone count): the core then
+ * resolves it itself, exactly as `dffp run --scenario NAME` does, rather than reading the object
+ * back from JSON text (which may round a 17-digit coordinate). */
+export interface ByName {
+  name: string;
+  drones: number | null;
+}
+
+/** A core Sim for a scenario, by name when it was loaded by name. */
+export function makeSim(scenario: Scenario, by: ByName | null, protocol: string, params: Params, seed: number): core.Sim {
+  return by ? new core.Sim(by.name, protocol, params, seed, by.drones ?? undefined) : new core.Sim(scenario, protocol, params, seed, undefined);
+}
+
 /** The protocols of the two panes, left to right, when nothing else is asked. */
 export const DEFAULT_PROTOCOLS: ProtocolName[] = ['ffp', 'dffp'];
 
@@ -96,9 +109,9 @@ export class Pane {
   report: RunReport | null = null;
   private view: Float64Array = new Float64Array(0);
 
-  constructor(protocol: ProtocolName, scenario: Scenario, params: Params, seed: number) {
+  constructor(protocol: ProtocolName, scenario: Scenario, params: Params, seed: number, by: ByName | null = null) {
     this.protocol = protocol;
-    this.sim = new core.Sim(scenario, protocol, params, seed);
+    this.sim = makeSim(scenario, by, protocol, params, seed);
     this.n = this.sim.droneCount();
     const cap = Math.min(TRAIL_MAX_PER_DRONE, Math.floor(TRAIL_BUDGET / Math.max(1, this.n)));
     this.trails = Array.from({ length: this.n }, () => new Trail(cap));
@@ -168,14 +181,18 @@ export class Lab {
   onSample: (() => void) | null = null;
   readonly ids: string[];
 
-  constructor(scenario: Scenario, params: Params, seed: number, protocols: ProtocolName[] = DEFAULT_PROTOCOLS) {
+  /** How the scenario was loaded, when by name (see `ByName`). */
+  readonly by: ByName | null;
+
+  constructor(scenario: Scenario, params: Params, seed: number, protocols: ProtocolName[] = DEFAULT_PROTOCOLS, by: ByName | null = null) {
     this.scenario = scenario;
     this.params = params;
     this.seed = seed;
+    this.by = by;
     this.ids = scenario.drones.map((d) => d.id);
     const made: Pane[] = [];
     try {
-      for (const p of protocols) made.push(new Pane(p, scenario, params, seed));
+      for (const p of protocols) made.push(new Pane(p, scenario, params, seed, by));
     } catch (e) {
       for (const p of made) p.free();
       throw e;

@@ -13,7 +13,7 @@ export function wireTransport(app: App, clock: Clock): void {
   byId('step').addEventListener('click', () => clock.stepControl());
   const speed = byId<HTMLSelectElement>('speed');
   speed.addEventListener('change', () => clock.setSpeed(Number(speed.value)));
-  byId('reset').addEventListener('click', () => app.load(app.lab.scenario));
+  byId('reset').addEventListener('click', () => app.reload());
   byId('ffwd').addEventListener('click', () => void clock.runToEnd());
   for (const [id, key] of [['show-vectors', 'vectors'], ['show-fields', 'fields'], ['show-trails', 'trails']] as const) {
     const box = byId<HTMLInputElement>(id);
