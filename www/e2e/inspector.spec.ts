@@ -42,7 +42,7 @@ test('dffp.lab.inspect on several states of several scenarios: dffp step gives i
       expect(all.length).toBeGreaterThan(0);
       // The input fed to `dffp step`, as text: the same command to the last bit.
       const outputs = cliStep(all.map((a) => a.ins.input));
-      all.forEach((a, k) => expect(outputs[k], `${name} t=${t} pane ${a.pane} drone ${a.drone}`).toEqual(a.ins.output));
+      for (const [k, a] of all.entries()) expect(outputs[k], `${name} t=${t} pane ${a.pane} drone ${a.drone}`).toEqual(a.ins.output);
       // The whole breakdown, against the command line's own inspector at the same step.
       for (const a of all) {
         const want = cli(['inspect', '--scenario', name, '--protocol', PROTOCOLS[a.pane]!, '--time', String(tick * 0.02), '--drone', String(a.drone), '--json']);
