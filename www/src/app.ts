@@ -258,6 +258,23 @@ export class App {
     this.draw();
   }
 
+  /** Frames drones `drones` of pane `pane` in every view (a key moment): centred on them, and
+   * zoomed in, never out, until their fields (the larger reach) fill most of the pane. */
+  reveal(pane: number, drones: number[]): void {
+    const p = this.lab.panes[pane];
+    const v = this.views[pane];
+    if (!p || !v || !drones.length) return;
+    const pts = drones.map((i) => [p.state[i * STATE.STRIDE + STATE.X]!, p.state[i * STATE.STRIDE + STATE.X + 1]!] as const);
+    const xs = pts.map((q) => q[0]), ys = pts.map((q) => q[1]);
+    const reach = Math.max(this.params.ffp.fr_dist + this.params.ffp.alpha, this.params.dffp.fr_dist + this.params.dffp.alpha);
+    const span = Math.max(Math.max(...xs) - Math.min(...xs), Math.max(...ys) - Math.min(...ys)) + 2 * reach;
+    v.zoomAt(Math.max(1, (0.9 * Math.min(v.width, v.height)) / span / v.scale), v.width / 2, v.height / 2);
+    v.cx = (Math.max(...xs) + Math.min(...xs)) / 2;
+    v.cy = (Math.max(...ys) + Math.min(...ys)) / 2;
+    this.userView = true;
+    this.syncViews(pane);
+  }
+
   private followSelected(): void {
     const i = this.selected;
     if (!this.follow || i === null) return;

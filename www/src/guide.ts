@@ -111,12 +111,14 @@ export class GuidePanel {
       tick = m.lobe.tick;
       app.seek(tick);
       app.select(m.lobe.drone, m.lobe.pane);
+      app.reveal(m.lobe.pane, [m.lobe.drone, m.lobe.obstacle]);
     } else if (which.startsWith('closest-')) {
       const c = m.closest.find((x) => x.pane === Number(which.slice(8)));
       if (c) {
         tick = c.tick;
         app.seek(tick);
         app.select(c.pair[0], c.pane);
+        app.reveal(c.pane, [...c.pair]);
       }
     }
     return tick;

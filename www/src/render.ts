@@ -80,6 +80,27 @@ export const VECTOR_STYLE = {
   command: { colour: OI.black, dash: [], letter: 'C', name: 'command' },
 } as const;
 
+/** Drone labels that do not cover each other: a label that would overlap one already placed
+ * moves down a line, and one that would run off the right edge goes left of its drone. */
+export class Labels {
+  private boxes: [number, number, number, number][] = [];
+
+  place(ctx: CanvasRenderingContext2D, text: string, x: number, y: number, right: number): void {
+    const w = ctx.measureText(text).width;
+    const h = Number.parseInt(ctx.font, 10) || 11;
+    let lx = x + w > right - 4 ? x - w - 24 : x;
+    let ly = y;
+    for (let tries = 0; tries < 6; tries++) {
+      const hit = this.boxes.some(([bx, by, bw, bh]) => lx < bx + bw && bx < lx + w && ly - h < by && by - bh < ly);
+      if (!hit) break;
+      ly += h + 2;
+    }
+    lx = Math.max(2, lx);
+    this.boxes.push([lx, ly, w, h]);
+    ctx.fillText(text, lx, ly);
+  }
+}
+
 function nice(m: number): number {
   const steps = [1, 2, 5];
   let best = 1;
@@ -408,6 +429,7 @@ export function drawPane(
 
   const small = n > 60;
   ctx.font = `${Math.round(11 * lw)}px system-ui, sans-serif`;
+  const labels = new Labels();
   for (let i = 0; i < n; i++) {
     const o = i * STATE.STRIDE;
     const px = view.sx(st[o + STATE.X]!), py = view.sy(st[o + STATE.X + 1]!);
@@ -425,7 +447,7 @@ export function drawPane(
     drawIcon(ctx, px, py, st[o + STATE.HEADING]!, (small ? 6 : 10) * lw, COLOURS[i % COLOURS.length]!, avoids(i), st[o + STATE.HELD] === 1, lw);
     if (!small) {
       ctx.fillStyle = '#333';
-      ctx.fillText(`${scenario.drones[i]!.id} ${st[o + STATE.X + 2]!.toFixed(0)} m`, px + 12 * lw, py - 8 * lw);
+      labels.place(ctx, `${scenario.drones[i]!.id} ${st[o + STATE.X + 2]!.toFixed(0)} m`, px + 12 * lw, py - 8 * lw, view.width);
     }
   }
 

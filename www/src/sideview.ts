@@ -8,7 +8,7 @@
 // dragged up and down where it is drawn. The selected D-FFP drone's virtual floor and ceiling
 // are drawn now (a band round it) and as they were along its track (dashed).
 
-import { COLOURS, OI, type DrawOptions } from './render';
+import { COLOURS, Labels, OI, type DrawOptions } from './render';
 import type { Pane } from './sim';
 import { STATE, STATUS, type Params, type Scenario } from './types';
 
@@ -189,16 +189,22 @@ export class SideView {
     if (pane.protocol === 'dffp' && refLive) {
       const t = pane.trails[ref]!;
       const upTo = t.countUpTo(pane.tick);
+      const firstPeriod = Math.round(params.control.period_s / params.drone.physics_dt_s);
       ctx.strokeStyle = OI.vermillion;
       ctx.lineWidth = 1.5 * lw;
       ctx.setLineDash([5, 4]);
       for (const arr of [t.floors, t.ceilings]) {
         ctx.beginPath();
+        let first = true;
         for (let k = 0; k < upTo; k++) {
           const j = t.at(k);
+          // Until a drone's first control step (within the first period) its limits are still
+          // floor_min and ceiling_max: the trace starts after it.
+          if (t.ticks[j]! < firstPeriod) continue;
           const p = this.toScreen(t.xs[j]!, t.ys[j]!, arr[j]!);
-          if (k === 0) ctx.moveTo(p.x, p.y);
+          if (first) ctx.moveTo(p.x, p.y);
           else ctx.lineTo(p.x, p.y);
+          first = false;
         }
         ctx.stroke();
       }
@@ -219,11 +225,21 @@ export class SideView {
       ctx.stroke();
       ctx.fillStyle = '#8a3300';
       ctx.font = `${Math.round(10 * lw)}px system-ui, sans-serif`;
-      if (ceiling <= this.zTop) ctx.fillText(`ceiling ${ceiling.toFixed(1)} m`, x1 + 4, yc + 3);
-      ctx.fillText(`floor ${floor.toFixed(1)} m`, x1 + 4, yf + 3);
+      // Right of the band, or left of it near the right edge.
+      const tw = ctx.measureText('ceiling 000.0 m').width;
+      const lx = x1 + 4 + tw > width - MARGIN.right ? x0 - tw - 4 : x1 + 4;
+      const tag = (text: string, y: number) => {
+        ctx.fillStyle = 'rgba(251, 251, 248, 0.9)';
+        ctx.fillRect(lx - 2, y - 8 * lw, ctx.measureText(text).width + 4, 11 * lw);
+        ctx.fillStyle = '#8a3300';
+        ctx.fillText(text, lx, y + 2);
+      };
+      if (ceiling <= this.zTop) tag(`ceiling ${ceiling.toFixed(1)} m`, yc);
+      tag(`floor ${floor.toFixed(1)} m`, yf);
     }
     // The drones, pointing along or against the track.
     const safety = params.metrics.collision_distance_m;
+    const labels = new Labels();
     for (let i = 0; i < pane.n; i++) {
       const q = i * STATE.STRIDE;
       if (st[q + STATE.STATUS] === STATUS.Landed) continue;
@@ -259,7 +275,7 @@ export class SideView {
       if (pane.n <= 12) {
         ctx.fillStyle = '#333';
         ctx.font = `${Math.round(10 * lw)}px system-ui, sans-serif`;
-        ctx.fillText(scenario.drones[i]!.id, p.x + 9, p.y - 8);
+        labels.place(ctx, scenario.drones[i]!.id, p.x + 9, p.y - 8, width - MARGIN.right);
       }
       ctx.globalAlpha = 1;
     }
