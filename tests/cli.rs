@@ -306,3 +306,88 @@ fn table_and_random_json_are_arrays_of_runs() {
     let text = String::from_utf8_lossy(&o.stdout);
     assert!(text.contains("mean") && text.contains("46.45"), "{text}");
 }
+
+#[test]
+fn inspect_gives_a_step_line_that_step_answers_the_same() {
+    let o = dffp(
+        &[
+            "inspect",
+            "--scenario",
+            "HO",
+            "--time",
+            "20",
+            "--drone",
+            "uav1",
+            "--json",
+        ],
+        None,
+    );
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(v["id"], "uav1");
+    assert_eq!(v["explanation"]["obstacles"][0]["catch"], "own");
+    let line = serde_json::to_string(&v["input"]).unwrap();
+    let s = dffp(&["step"], Some(&line));
+    assert!(s.status.success());
+    let got: serde_json::Value = serde_json::from_slice(&s.stdout).unwrap();
+    assert_eq!(got, v["output"]);
+    // The text form names the obstacle and the catch, with units.
+    let t = dffp(
+        &[
+            "inspect",
+            "--scenario",
+            "HO",
+            "--time",
+            "20",
+            "--drone",
+            "0",
+        ],
+        None,
+    );
+    let text = String::from_utf8_lossy(&t.stdout);
+    assert!(
+        text.contains("uav2 heard at") && text.contains(", own,"),
+        "{text}"
+    );
+    assert!(text.contains("m/s"));
+    // Waiting to depart: said in words; bad input: one line, exit 2.
+    let w = dffp(
+        &[
+            "inspect",
+            "--scenario",
+            "3D",
+            "--time",
+            "1",
+            "--drone",
+            "down2",
+        ],
+        None,
+    );
+    assert!(String::from_utf8_lossy(&w.stdout).contains("no control step to show"));
+    fails(
+        &[
+            "inspect",
+            "--scenario",
+            "HO",
+            "--time",
+            "20",
+            "--drone",
+            "x",
+        ],
+        None,
+        "drone: no drone \"x\"",
+    );
+    fails(
+        &[
+            "inspect",
+            "--scenario",
+            "HO",
+            "--time",
+            "9999",
+            "--drone",
+            "0",
+        ],
+        None,
+        "time: must be from 0 to the time limit",
+    );
+}

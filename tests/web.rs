@@ -46,7 +46,14 @@ fn every_scenario_loads_steps_and_reads_back() {
 
 #[wasm_bindgen_test]
 fn drag_holds_a_drone() {
-    let mut sim = Sim::new(JsValue::from_str("CR90"), "dffp", JsValue::UNDEFINED, 5.0, None).unwrap();
+    let mut sim = Sim::new(
+        JsValue::from_str("CR90"),
+        "dffp",
+        JsValue::UNDEFINED,
+        5.0,
+        None,
+    )
+    .unwrap();
     sim.hold(0, 12.0, 34.0).unwrap();
     sim.step(50);
     let s = sim.state();
@@ -78,9 +85,23 @@ fn run_matches_the_native_core() {
 
 #[wasm_bindgen_test]
 fn bad_input_throws_the_core_message() {
-    let e = Sim::new(JsValue::from_str("NOPE"), "dffp", JsValue::UNDEFINED, 5.0, None).unwrap_err();
+    let e = Sim::new(
+        JsValue::from_str("NOPE"),
+        "dffp",
+        JsValue::UNDEFINED,
+        5.0,
+        None,
+    )
+    .unwrap_err();
     assert!(message(e).starts_with("scenario: unknown scenario \"NOPE\""));
-    let e = Sim::new(JsValue::from_str("HO"), "magnet", JsValue::UNDEFINED, 5.0, None).unwrap_err();
+    let e = Sim::new(
+        JsValue::from_str("HO"),
+        "magnet",
+        JsValue::UNDEFINED,
+        5.0,
+        None,
+    )
+    .unwrap_err();
     assert_eq!(
         message(e),
         "protocol: unknown protocol \"magnet\" (expected none, ffp or dffp)"
@@ -109,7 +130,14 @@ fn bad_input_throws_the_core_message() {
     assert!(message(e).contains("at least 1 drone"));
     // Seeds are checked as the command line checks them, not cast.
     for bad in [f64::NAN, -1.0, 2.5] {
-        let e = Sim::new(JsValue::from_str("HO"), "dffp", JsValue::UNDEFINED, bad, None).unwrap_err();
+        let e = Sim::new(
+            JsValue::from_str("HO"),
+            "dffp",
+            JsValue::UNDEFINED,
+            bad,
+            None,
+        )
+        .unwrap_err();
         assert!(
             message(e).starts_with("seed: must be a whole number from 0 to 2^53 - 1"),
             "{bad}"
