@@ -4,7 +4,7 @@
 use clap::{Parser, Subcommand};
 use dffp::experiments::sweep::{self, SweepGrid, SweepResult};
 use dffp::experiments::{self, text};
-use dffp::request::resolve_run;
+use dffp::request::{resolve_run, Resolved};
 use dffp::scenario::source::{is_file_name, parse_seed, ScenarioSource};
 use dffp::scenario::{self, random};
 use dffp::sim;
@@ -164,15 +164,20 @@ fn json<T: serde::Serialize>(v: &T) -> String {
     serde_json::to_string(v).unwrap_or_default()
 }
 
-fn cmd_run(spec: &str, protocol: &str, drones: Option<usize>, c: &Common) -> Result<()> {
+/// A run's inputs from the command line, resolved by the core as `dffp.run` resolves them.
+fn resolve(spec: &str, protocol: &str, drones: Option<usize>, c: &Common) -> Result<Resolved> {
     let seed = parse_seed(&c.seed)?;
-    let r = resolve_run(
+    resolve_run(
         &source(spec)?,
         protocol,
         Some(load_params(&c.params)?),
         Some(seed),
         drones,
-    )?;
+    )
+}
+
+fn cmd_run(spec: &str, protocol: &str, drones: Option<usize>, c: &Common) -> Result<()> {
+    let r = resolve(spec, protocol, drones, c)?;
     let report = sim::run(&r.scenario, r.protocol, &r.params, r.seed)?;
     out(&if c.json {
         json(&report)
@@ -266,14 +271,7 @@ fn cmd_inspect(
     drone: &str,
     c: &Common,
 ) -> Result<()> {
-    let seed = parse_seed(&c.seed)?;
-    let r = resolve_run(
-        &source(spec)?,
-        protocol,
-        Some(load_params(&c.params)?),
-        Some(seed),
-        drones,
-    )?;
+    let r = resolve(spec, protocol, drones, c)?;
     let got = sim::inspect::inspect_at(&r.scenario, r.protocol, &r.params, r.seed, time, drone)?;
     out(&match (&got, c.json) {
         (_, true) => json(&got),

@@ -97,7 +97,7 @@ fn generated() -> String {
         ),
         (
             "LAW",
-            "The head of the law's curves' flat record (src/protocol/explain.rs `law_layout`); five curves of `N` samples follow: theta, dffp_f, distance, ffp_gamma, dffp_gamma.",
+            "The head of the law's curves' flat record (src/protocol/explain.rs `law_layout`); three curves of `N` samples follow: D-FFP's F(theta), FFP's and D-FFP's gamma(d).",
             dffp::protocol::explain::law_layout::FIELDS,
             dffp::protocol::explain::law_layout::STRIDE,
         ),

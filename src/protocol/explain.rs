@@ -216,29 +216,39 @@ pub fn explain(
     }
 }
 
-fn ffp_row(own: &Ownship, o: &Obstacle, p: &Params) -> (ObstacleTerm, Option<DVec3>) {
+/// A row's geometry, the same under both laws: where the obstacle is, how far, at what angles;
+/// no push yet.
+fn row_base(own: &Ownship, o: &Obstacle, gamma: f64) -> ObstacleTerm {
     let d = o.pos - own.pos;
-    let g = gamma(d.length(), p.ffp.fr_dist, p.ffp.alpha);
-    let push = ffp::term(own, o, p);
-    let row = ObstacleTerm {
+    ObstacleTerm {
         index: o.index,
         pos: o.pos.to_array(),
         heading: o.heading,
         distance: d.length(),
-        gamma: g,
+        gamma,
         theta_self: theta(own.heading, d),
         theta_other: theta(o.heading, -d),
         f1: None,
         f2: None,
         f_max: None,
-        strength: g,
+        strength: gamma,
+        catch: Catch::None,
+        z_factor: None,
+        push: [0.0; 3],
+    }
+}
+
+fn ffp_row(own: &Ownship, o: &Obstacle, p: &Params) -> (ObstacleTerm, Option<DVec3>) {
+    let g = gamma((o.pos - own.pos).length(), p.ffp.fr_dist, p.ffp.alpha);
+    let push = ffp::term(own, o, p);
+    let row = ObstacleTerm {
         catch: if push.is_some() {
             Catch::Omni
         } else {
             Catch::None
         },
-        z_factor: None,
         push: push.unwrap_or(DVec3::ZERO).to_array(),
+        ..row_base(own, o, g)
     };
     (row, push)
 }
@@ -251,24 +261,19 @@ fn dffp_row(
     scale: f64,
 ) -> (ObstacleTerm, Option<DVec3>) {
     let q = &p.dffp;
-    let d = o.pos - own.pos;
-    let g = gamma(d.length(), q.fr_dist, q.alpha);
-    let (t1, t2) = (theta(own.heading, d), theta(o.heading, -d));
+    let base = row_base(
+        own,
+        o,
+        gamma((o.pos - own.pos).length(), q.fr_dist, q.alpha),
+    );
     let (f1, f2) = (
-        lobe(t1, q.dir_factor, q.dir_ratio),
-        lobe(t2, q.dir_factor, q.dir_ratio),
+        lobe(base.theta_self, q.dir_factor, q.dir_ratio),
+        lobe(base.theta_other, q.dir_factor, q.dir_ratio),
     );
     // dffp::strength's own parts and combination, so the push is dffp::repulsion's to the bit.
-    let strength = combine(g, f1, f2);
+    let strength = combine(base.gamma, f1, f2);
     let push = dffp::push(own, reduction, o, strength);
     let row = ObstacleTerm {
-        index: o.index,
-        pos: o.pos.to_array(),
-        heading: o.heading,
-        distance: d.length(),
-        gamma: g,
-        theta_self: t1,
-        theta_other: t2,
         f1: Some(f1),
         f2: Some(f2),
         f_max: Some(f1.max(f2)),
@@ -276,18 +281,18 @@ fn dffp_row(
         catch: catch_of(f1, f2, q.dir_ratio, strength),
         z_factor: reduction.filter(|_| push.is_some()),
         push: (push.unwrap_or(DVec3::ZERO) * scale).to_array(),
+        ..base
     };
     (row, push)
 }
 
 /// The offsets of [`law_curves`]' flat record: these scalars, then `N` samples of each curve
-/// in the order THETA (rad from the heading, 0 to pi), DFFP_F (D-FFP's F(theta), thesis figure
-/// 3.3; FFP's is 1 in every direction), DISTANCE (m, 0 to 1.15 times the larger reach),
-/// FFP_GAMMA, DFFP_GAMMA.
+/// in the order DFFP_F (D-FFP's F(theta) at theta = pi k / (N - 1), thesis figure 3.3; FFP's is
+/// 1 in every direction), FFP_GAMMA and DFFP_GAMMA (at d = TOP k / (N - 1)).
 pub mod law_layout {
     crate::layout::layout! {
         /// Numbers before the first curve.
-        stride = 7;
+        stride = 8;
         /// Samples per curve.
         N = 0;
         /// D-FFP's lobe half-width pi / (2 dir_factor), rad.
@@ -302,6 +307,8 @@ pub mod law_layout {
         FULL_FFP = 5;
         /// D-FFP's fr_dist, m.
         FULL_DFFP = 6;
+        /// The last distance sampled, 1.15 times the larger reach, m.
+        TOP = 7;
     }
 }
 
@@ -321,10 +328,9 @@ pub fn law_curves(p: &Params, n: usize) -> Vec<f64> {
         reach[1],
         f.fr_dist,
         q.fr_dist,
+        top,
     ];
-    v.extend((0..n).map(|k| at(k, PI)));
     v.extend((0..n).map(|k| lobe(at(k, PI), q.dir_factor, q.dir_ratio)));
-    v.extend((0..n).map(|k| at(k, top)));
     v.extend((0..n).map(|k| gamma(at(k, top), f.fr_dist, f.alpha)));
     v.extend((0..n).map(|k| gamma(at(k, top), q.fr_dist, q.alpha)));
     v
@@ -448,10 +454,13 @@ mod tests {
         use law_layout as l;
         let n = 181;
         let v = law_curves(&Params::default(), n);
-        assert_eq!(v.len(), l::STRIDE + 5 * n);
+        assert_eq!(v.len(), l::STRIDE + 3 * n);
         let curve = |k: usize| &v[l::STRIDE + k * n..l::STRIDE + (k + 1) * n];
-        let (theta, f, d, gf, gd) = (curve(0), curve(1), curve(2), curve(3), curve(4));
-        assert_eq!((v[l::N], v[l::FLOOR]), (181.0, 0.2));
+        let (f, gf, gd) = (curve(0), curve(1), curve(2));
+        assert_eq!(
+            (v[l::N], v[l::FLOOR], v[l::TOP]),
+            (181.0, 0.2, 120.5 * 1.15)
+        );
         assert!((v[l::HALF_WIDTH] - PI / 12.0).abs() < 1e-15);
         assert_eq!(
             [
@@ -463,13 +472,11 @@ mod tests {
             [120.5, 100.0, 40.0, 70.0]
         );
         // One degree a sample: 10 degrees is cos(60 degrees) = 0.5, 14 is under the floor.
-        assert!((theta[10] - 10f64.to_radians()).abs() < 1e-15);
         assert_eq!(f[0], 1.0);
         assert!((f[10] - 0.5).abs() < 1e-12);
         assert_eq!((f[14], f[180]), (0.2, 0.2));
-        assert_eq!(
-            (d[180], gf[0], gf[180], gd[180]),
-            (120.5 * 1.15, 1.0, 0.0, 0.0)
-        );
+        assert_eq!((gf[0], gf[180], gd[180]), (1.0, 0.0, 0.0));
+        // 40 m is sample 40 / 138.575 * 180: inside FFP's full-repulsion radius.
+        assert_eq!(gf[50], 1.0);
     }
 }

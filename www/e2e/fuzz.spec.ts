@@ -20,8 +20,10 @@ test('a minute of fuzzing leaves a live page with the CLI numbers', async ({ pag
   for (const bad of ['NaN', 'undefined', 'Infinity']) expect(text, `"${bad}" on the page`).not.toContain(bad);
   await expect(page.locator('#crash')).toBeHidden();
 
-  // Back to the thesis's parameters and seed 5: Play moves the clock...
+  // Back to the thesis's parameters, seed 5 and 4x (the fuzz may leave it at 0.25x): Play moves
+  // the clock...
   await page.getByRole('button', { name: 'Thesis defaults' }).click();
+  await page.selectOption('#speed', '4');
   await page.evaluate(() => window.dffp.lab.load('CR90', { seed: 5 }));
   await page.evaluate(() => window.dffp.lab.play());
   const t0 = await page.evaluate(() => window.dffp.lab.time());

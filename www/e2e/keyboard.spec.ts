@@ -140,3 +140,20 @@ test('Tab to a drone, the arrow keys move it in both panes, and it is let go wit
   const outline = await page.locator('.pane[data-pane="0"] .drone-key').nth(1).evaluate((e) => getComputedStyle(e).outlineStyle);
   expect(outline).toBe('solid');
 });
+
+test('Follow keeps the selected drone in the middle of each pane; Fit ends it', async ({ page }) => {
+  await open(page, './?scenario=SD45');
+  await page.evaluate(() => window.dffp.lab.select(1, 1));
+  await page.getByRole('button', { name: 'Follow' }).click();
+  await expect(page.getByRole('button', { name: 'Follow' })).toHaveAttribute('aria-pressed', 'true');
+  await page.evaluate(() => window.dffp.lab.seek(600));
+  await page.waitForTimeout(100);
+  const L = await page.evaluate(() => window.dffp.lab.layout());
+  const [st, views] = await page.evaluate(() => [window.dffp.lab.state(), [window.dffp.lab.view(0), window.dffp.lab.view(1)]] as const);
+  for (const k of [0, 1]) {
+    expect(views[k]!.cx).toBe(st[k]![L.STRIDE + L.X]);
+    expect(views[k]!.cy).toBe(st[k]![L.STRIDE + L.X + 1]);
+  }
+  await page.getByRole('button', { name: 'Fit' }).click();
+  await expect(page.getByRole('button', { name: 'Follow' })).toHaveAttribute('aria-pressed', 'false');
+});

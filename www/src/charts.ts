@@ -15,6 +15,11 @@ const COLOURS = ['#0072b2', '#e69f00', '#009e73', '#cc79a7'];
 
 type Series = (number | null)[];
 
+/** A legend value: uPlot passes null, or undefined past the data, where there is none. */
+export function shown(v: number | null | undefined, decimals: number, unit = ''): string {
+  return typeof v === 'number' && Number.isFinite(v) ? `${v.toFixed(decimals)}${unit}` : '—';
+}
+
 export class SeparationChart {
   private plot: uPlot | null = null;
   private t: number[] = [];
@@ -60,13 +65,13 @@ export class SeparationChart {
       },
       axes: [{ label: 'time, s' }, { label: 'distance, m' }],
       series: [
-        { label: 't', value: (_u, v) => (v === null ? '—' : `${v.toFixed(1)} s`) },
+        { label: 't', value: (_u, v) => shown(v, 1, ' s') },
         ...this.labels.map((label, k) => ({
           label,
           stroke: COLOURS[k % COLOURS.length]!,
           width: 2,
           dash: k === 1 ? [8, 3] : undefined,
-          value: (_u: uPlot, v: number | null) => (v === null ? '—' : `${v.toFixed(1)} m`),
+          value: (_u: uPlot, v: number | null) => shown(v, 1, ' m'),
         })),
         { label: 'collision', stroke: '#d55e00', dash: [2, 3], width: 1.5, value: () => `${this.safety} m` },
       ],

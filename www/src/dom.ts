@@ -18,3 +18,19 @@ export function el<K extends keyof HTMLElementTagNameMap>(
   e.append(...children);
   return e;
 }
+
+/** A canvas sized to its box at the device's pixel ratio, its context drawing in CSS px and
+ * cleared to `background`; null when it has no size yet or no 2-D context. */
+export function canvas2d(c: HTMLCanvasElement, background: string): { ctx: CanvasRenderingContext2D; w: number; h: number } | null {
+  const w = c.clientWidth, h = c.clientHeight;
+  if (w < 2 || h < 2) return null;
+  const dpr = window.devicePixelRatio || 1;
+  c.width = Math.round(w * dpr);
+  c.height = Math.round(h * dpr);
+  const ctx = c.getContext('2d');
+  if (!ctx) return null;
+  ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+  ctx.fillStyle = background;
+  ctx.fillRect(0, 0, w, h);
+  return { ctx, w, h };
+}

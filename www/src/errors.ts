@@ -26,6 +26,8 @@ export function hasCrashed(): boolean {
 export function crash(e: unknown): void {
   if (crashed) return;
   crashed = true;
+  // The stack, for a bug report (the screen shows the one-line message).
+  console.error(e);
   const box = byId('crash');
   byId('crash-message').textContent = errorText(e);
   box.hidden = false;

@@ -5,7 +5,7 @@
 
 import type { App } from './app';
 import { core } from './core';
-import { byId } from './dom';
+import { byId, canvas2d } from './dom';
 import { fillShortcuts } from './keyboard';
 import { arrow, CATCH_STYLE, COLOURS, drawField, drawIcon, drawSafety, ISO_LEVELS, VECTOR_STYLE } from './render';
 
@@ -28,15 +28,9 @@ const ITEMS: [string, string][] = [
  * trail and its vectors, hearing a non-avoiding drone in its lobe; and, enlarged, two drones
  * inside each other's 10 m circle. */
 function drawSpecimen(canvas: HTMLCanvasElement, app: App): void {
-  const w = canvas.clientWidth || 360, h = canvas.clientHeight || 190;
-  const dpr = devicePixelRatio || 1;
-  canvas.width = Math.round(w * dpr);
-  canvas.height = Math.round(h * dpr);
-  const ctx = canvas.getContext('2d');
-  if (!ctx) return;
-  ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
-  ctx.fillStyle = '#fbfbf8';
-  ctx.fillRect(0, 0, w, h);
+  const c2 = canvas2d(canvas, '#fbfbf8');
+  if (!c2) return;
+  const { ctx, w, h } = c2;
   const p = app.params;
   const reach = p.dffp.fr_dist + p.dffp.alpha;
   const scale = (h * 0.44) / reach;

@@ -10,7 +10,8 @@
 import uPlot from 'uplot';
 import type { App } from './app';
 import { core } from './core';
-import { byId } from './dom';
+import { shown } from './charts';
+import { byId, canvas2d } from './dom';
 import { OI } from './render';
 import { LAW, type Inspection } from './types';
 
@@ -33,12 +34,14 @@ export interface Curves {
 export function decodeCurves(v: ArrayLike<number>): Curves {
   const n = v[LAW.N]!;
   const curve = (k: number) => Array.from({ length: n }, (_, j) => v[LAW.STRIDE + k * n + j]!);
+  // The sample points, as the core placed them: evenly from 0 to pi and from 0 to TOP.
+  const grid = (span: number) => Array.from({ length: n }, (_, j) => (span * j) / (n - 1));
   return {
-    theta: curve(0),
-    dffpF: curve(1),
-    distance: curve(2),
-    ffpGamma: curve(3),
-    dffpGamma: curve(4),
+    theta: grid(Math.PI),
+    dffpF: curve(0),
+    distance: grid(v[LAW.TOP]!),
+    ffpGamma: curve(1),
+    dffpGamma: curve(2),
     halfWidth: v[LAW.HALF_WIDTH]!,
     floor: v[LAW.FLOOR]!,
     reach: [v[LAW.REACH_FFP]!, v[LAW.REACH_DFFP]!],
@@ -159,10 +162,10 @@ export class LawPlots {
       scales: { x: { time: false }, y: { range: [0, 1.05] } },
       axes: [{ label: 'distance d, m' }, { label: 'γ(d)' }],
       series: [
-        { label: 'd', value: (_u, v) => (v === null ? '—' : `${v.toFixed(0)} m`) },
-        { label: 'FFP γ', stroke: OI.blue, width: 2, value: (_u, v) => (v === null ? '—' : v.toFixed(2)) },
-        { label: 'D-FFP γ', stroke: OI.orange, width: 2, dash: [8, 3], value: (_u, v) => (v === null ? '—' : v.toFixed(2)) },
-        { label: 'D-FFP off-lobe', stroke: OI.sky, width: 2, dash: [2, 3], value: (_u, v) => (v === null ? '—' : v.toFixed(2)) },
+        { label: 'd', value: (_u, v) => shown(v, 0, ' m') },
+        { label: 'FFP γ', stroke: OI.blue, width: 2, value: (_u, v) => shown(v, 2) },
+        { label: 'D-FFP γ', stroke: OI.orange, width: 2, dash: [8, 3], value: (_u, v) => shown(v, 2) },
+        { label: 'D-FFP off-lobe', stroke: OI.sky, width: 2, dash: [2, 3], value: (_u, v) => shown(v, 2) },
       ],
       // Names only: values at the cursor would read "—" most of the time.
       legend: { show: true, live: false },
@@ -221,17 +224,9 @@ export class LawPlots {
 
   /** The polar plot: F(θ) with the heading up, mirrored (the pattern is symmetric). */
   drawPolar(): void {
-    const cv = this.polar;
-    const w = cv.clientWidth, h = cv.clientHeight;
-    if (w < 10 || h < 10) return;
-    const dpr = devicePixelRatio || 1;
-    cv.width = Math.round(w * dpr);
-    cv.height = Math.round(h * dpr);
-    const ctx = cv.getContext('2d');
-    if (!ctx) return;
-    ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
-    ctx.fillStyle = '#fff';
-    ctx.fillRect(0, 0, w, h);
+    const c2 = canvas2d(this.polar, '#fff');
+    if (!c2) return;
+    const ctx = c2.ctx;
     const { cx, cy, R } = this.polarFrame();
     const at = (angle: number, r: number) => ({ x: cx + Math.sin(angle) * r * R, y: cy - Math.cos(angle) * r * R });
     const c = this.curves;

@@ -108,6 +108,9 @@ export class Pane {
   readonly trails: Trail[];
   report: RunReport | null = null;
   private view: Float64Array = new Float64Array(0);
+  /** Where the state buffer is in the core's memory, bytes, and its length in numbers. */
+  private ptr = 0;
+  private len = 0;
 
   constructor(protocol: ProtocolName, scenario: Scenario, params: Params, seed: number, by: ByName | null = null) {
     this.protocol = protocol;
@@ -122,6 +125,10 @@ export class Pane {
   /** The per-frame state, `STATE.STRIDE` numbers per drone: a view into WASM memory, valid
    * until the next call into the core that may allocate (refresh() renews it). */
   get state(): Float64Array {
+    // Any call into the core that allocates may grow its memory, which detaches every view
+    // into it (an inspection, the key moments' own Sims): the view is then made again, at the
+    // same place, with no call into the core.
+    if (this.view.buffer !== wasmMemory().buffer) this.view = new Float64Array(wasmMemory().buffer, this.ptr, this.len);
     return this.view;
   }
 
@@ -130,6 +137,8 @@ export class Pane {
     this.sim.refresh();
     const ptr = this.sim.statePtr();
     const len = this.sim.stateLen();
+    this.ptr = ptr;
+    this.len = len;
     const buf = wasmMemory().buffer;
     if (this.view.buffer !== buf || this.view.byteOffset !== ptr || this.view.length !== len) {
       this.view = new Float64Array(buf, ptr, len);

@@ -831,9 +831,9 @@ export const INSPECT_ROW = {
   NOISE: 19,
 } as const;
 
-/** The head of the law's curves' flat record (src/protocol/explain.rs `law_layout`); five curves of `N` samples follow: theta, dffp_f, distance, ffp_gamma, dffp_gamma. */
+/** The head of the law's curves' flat record (src/protocol/explain.rs `law_layout`); three curves of `N` samples follow: D-FFP's F(theta), FFP's and D-FFP's gamma(d). */
 export const LAW = {
-  STRIDE: 7,
+  STRIDE: 8,
   N: 0,
   HALF_WIDTH: 1,
   FLOOR: 2,
@@ -841,6 +841,7 @@ export const LAW = {
   REACH_DFFP: 4,
   FULL_FFP: 5,
   FULL_DFFP: 6,
+  TOP: 7,
 } as const;
 
 /** The thesis's table 5.1 (ArduSim, src/experiments/thesis.rs): no-avoidance time, overheads, minimum distances (s, m). */
