@@ -124,7 +124,22 @@ impl Timeline {
 
     fn record(&mut self, input: Input) {
         self.rewrite_from_now();
-        self.log.push((self.world.tick(), input));
+        let t = self.world.tick();
+        // A pointer moves many times a step and a slider many times a second: an input that
+        // follows one of its kind at the same step replaces it (the later one is what stands),
+        // so the record grows with the steps, not with the events.
+        if let Some((k, last)) = self.log.last_mut() {
+            let same = match (&*last, &input) {
+                (Input::Hold(a, _), Input::Hold(b, _)) => a == b,
+                (Input::Params(_), Input::Params(_)) => true,
+                _ => false,
+            };
+            if *k == t && same {
+                *last = input;
+                return;
+            }
+        }
+        self.log.push((t, input));
     }
 
     /// Holds drone `i` at (x, y) m at its altitude (see [`World::hold`]), recorded.
@@ -209,6 +224,9 @@ mod tests {
         for k in 0..1500u64 {
             if k == 300 {
                 t.hold_at(0, 10.0, -120.0, 45.0).unwrap();
+                // Two more moves at the same step: only the last one is kept.
+                t.hold_at(0, 11.0, -120.0, 45.0).unwrap();
+                t.hold_at(0, 10.0, -120.0, 45.0).unwrap();
             }
             if (300..400).contains(&k) {
                 t.hold_at(0, 10.0 + (k - 300) as f64, -120.0, 45.0).unwrap();
@@ -227,6 +245,8 @@ mod tests {
             t.step();
         }
         assert_eq!(t.horizon(), 1500);
+        // One hold a step for 100 steps (the first step's three coalesced), a release, new params.
+        assert_eq!(t.input_count(), 102);
         // Backwards, forwards, backwards: every recorded state comes back exactly.
         for (tick, s, r) in seen
             .iter()

@@ -73,3 +73,26 @@ test('a drag in the past flies a new future from there; the trails and the chart
   await page.evaluate(() => window.dffp.lab.seek(1000));
   expect(await state(page)).not.toEqual(before);
 });
+
+test('a long jump back with many drones goes by slices, the page live meanwhile, to the same state', async ({ page }) => {
+  test.setTimeout(120_000);
+  await open(page, './');
+  await page.evaluate(() => window.dffp.lab.load('random', { drones: 100, seed: 3 }));
+  // 100 drones, 1250 steps: 125,000 drone-steps, more than one slice.
+  const [mid, end] = await page.evaluate(async () => {
+    const l = window.dffp.lab;
+    const going = l.seek(1250);
+    await new Promise((r) => setTimeout(r, 0));
+    const seen = l.tick();
+    await going;
+    return [seen, l.tick()];
+  });
+  expect(mid).toBeLessThan(1250);
+  expect(end).toBe(1250);
+  const there = await state(page);
+  expect(await page.evaluate(() => window.dffp.lab.seek(1500))).toBe(1500);
+  // Back: the run is flown again from the start, by slices, to the very same state.
+  expect(await page.evaluate(() => window.dffp.lab.seek(1250))).toBe(1250);
+  expect(await state(page)).toEqual(there);
+  expect(await page.evaluate(() => window.dffp.lab.horizon())).toBe(1500);
+});

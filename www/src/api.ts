@@ -77,9 +77,9 @@ export function makeApi(app: App, clock: Clock, teach: Teaching, fuzzer: () => F
       select: (i: number | null, k?: number) => app.select(i, k),
       selected: () => ({ drone: app.selected, pane: app.inspectPane }),
       /** Goes to physics step `tick` of the recorded run (paused there). */
-      seek: (tick: number) => {
+      seek: async (tick: number) => {
         clock.setRunning(false);
-        app.seek(tick);
+        await app.seek(tick);
         return app.lab.tick;
       },
       stepBack: () => clock.stepBack(),

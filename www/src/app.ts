@@ -5,7 +5,7 @@
 
 import { core } from './core';
 import { byId } from './dom';
-import { errorText, showError } from './errors';
+import { crash, errorText, hasCrashed, showError } from './errors';
 import { baselineKey, getParam, withParam } from './params';
 import { Lab, DEFAULT_PROTOCOLS, type ByName } from './sim';
 import { drawPane, ISO_LEVELS, type DrawOptions, type FieldShapes } from './render';
@@ -17,6 +17,12 @@ import { Sliders, scenarioButtons } from './controls';
 import { renderMetrics } from './metrics';
 import { shortName, title } from './names';
 import { STATE, STATUS, type Inspection, type ParamInfo, type Params, type ProtocolName, type Scenario, type ScenarioInfo } from './types';
+
+/** A jump in time costing more drone-steps than this (about a tenth of a second) goes by
+ * slices, the page live between them. */
+const SYNC_SEEK_WORK = 100_000;
+/** Drone-steps per slice of a long jump. */
+const SLICE_WORK = 50_000;
 
 /** The most drones the page flies (the URL and the N field are checked against it). */
 export const MAX_PAGE_DRONES = 1000;
@@ -49,6 +55,9 @@ export class App {
   follow = false;
   /** The user zoomed or panned: a resize keeps their view instead of fitting again. */
   userView = false;
+  /** A long jump in time under way (see `seek`), and where it goes. */
+  seeking: Promise<void> | null = null;
+  private seekTarget = 0;
   private readonly sliders: Sliders;
   private readonly buttons: Map<string, HTMLButtonElement>;
   private field: FieldShapes | null = null;
@@ -167,9 +176,44 @@ export class App {
     this.draw();
   }
 
-  /** Goes to physics step `tick` of the recorded run in every pane, paused where it lands. */
-  seek(tick: number): void {
-    this.lab.seek(tick);
+  /** Goes to physics step `tick` of the recorded run in every pane. A short way goes at once;
+   * a long one (going back flies the run again from the start: many drones, many steps) goes
+   * by slices with the page live between them, the latest target winning. Resolves there. */
+  seek(tick: number): Promise<void> {
+    const lab = this.lab;
+    const work = (tick < lab.tick ? tick : tick - lab.tick) * lab.n;
+    this.seekTarget = tick;
+    if (work <= SYNC_SEEK_WORK && !this.seeking) {
+      lab.seek(tick);
+      this.afterSeek();
+      return Promise.resolve();
+    }
+    if (this.seeking) return this.seeking;
+    const gen = this.generation;
+    const slice = Math.max(1, Math.floor(SLICE_WORK / lab.n));
+    this.seeking = new Promise<void>((resolve) => {
+      const go = () => {
+        if (gen !== this.generation || hasCrashed()) return resolve();
+        try {
+          if (lab.seekSlice(this.seekTarget, slice)) {
+            this.afterSeek();
+            return resolve();
+          }
+        } catch (e) {
+          crash(e);
+          return resolve();
+        }
+        this.draw();
+        setTimeout(go, 0);
+      };
+      go();
+    }).finally(() => {
+      this.seeking = null;
+    });
+    return this.seeking;
+  }
+
+  private afterSeek(): void {
     this.updateMetrics(true);
     this.emit('seeked');
     this.draw();

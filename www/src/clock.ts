@@ -63,11 +63,11 @@ export class Clock {
   }
 
   /** One control period back: the core flies the run again to there, exactly. Pauses. */
-  stepBack(): void {
+  stepBack(): Promise<void> {
     this.setRunning(false);
     const lab = this.app.lab;
-    if (lab.tick === 0) return;
-    this.app.seek(Math.max(0, lab.tick - this.periodSteps()));
+    if (lab.tick === 0) return Promise.resolve();
+    return this.app.seek(Math.max(0, lab.tick - this.periodSteps()));
   }
 
   /** The next speed up (+1) or down (-1) the list. */
@@ -115,7 +115,7 @@ export class Clock {
       const dt = Math.min(MAX_FRAME_S, Math.max(0, (now - (this.last || now)) / 1000));
       this.last = now;
       const ffHere = this.ff !== null && this.ffGen === app.generation;
-      if (this.running && !ffHere && (!lab.done || lab.held)) {
+      if (this.running && !ffHere && !app.seeking && (!lab.done || lab.held)) {
         this.acc += dt * this.speed;
         const n = Math.floor(this.acc / lab.dt);
         this.acc -= n * lab.dt;

@@ -84,7 +84,7 @@ export class GuidePanel {
     app.on('changed', () => this.show());
     byId('moments').addEventListener('click', (e) => {
       const b = (e.target as HTMLElement).closest<HTMLButtonElement>('button[data-moment]');
-      if (b) this.jump(b.dataset.moment!);
+      if (b) void this.jump(b.dataset.moment!);
     });
   }
 
@@ -101,27 +101,18 @@ export class GuidePanel {
   /** Jumps both panes to a key moment ('lobe', or 'closest-K' for pane K) and pauses there,
    * with the drone concerned selected. A run changed by hand is flown again from the start
    * first: the moment belongs to the unattended run. Returns the step reached. */
-  jump(which: string): number | null {
+  async jump(which: string): Promise<number | null> {
     const app = this.app;
     this.clock.setRunning(false);
     if (app.lab.touched) app.reload();
     const m = this.momentsNow();
-    let tick: number | null = null;
-    if (which === 'lobe' && m.lobe) {
-      tick = m.lobe.tick;
-      app.seek(tick);
-      app.select(m.lobe.drone, m.lobe.pane);
-      app.reveal(m.lobe.pane, [m.lobe.drone, m.lobe.obstacle]);
-    } else if (which.startsWith('closest-')) {
-      const c = m.closest.find((x) => x.pane === Number(which.slice(8)));
-      if (c) {
-        tick = c.tick;
-        app.seek(tick);
-        app.select(c.pair[0], c.pane);
-        app.reveal(c.pane, [...c.pair]);
-      }
-    }
-    return tick;
+    const c = which.startsWith('closest-') ? m.closest.find((x) => x.pane === Number(which.slice(8))) : undefined;
+    const at = which === 'lobe' && m.lobe ? { tick: m.lobe.tick, pane: m.lobe.pane, drones: [m.lobe.drone, m.lobe.obstacle] } : c ? { tick: c.tick, pane: c.pane, drones: [...c.pair] } : null;
+    if (!at) return null;
+    await app.seek(at.tick);
+    app.select(at.drones[0]!, at.pane);
+    app.reveal(at.pane, at.drones);
+    return at.tick;
   }
 
   private show(): void {

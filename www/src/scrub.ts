@@ -31,7 +31,7 @@ export function wireScrub(app: App, clock: Clock): void {
       if (pending === null) return;
       const t = pending;
       pending = null;
-      app.seek(Math.round(t / app.lab.dt));
+      void app.seek(Math.round(t / app.lab.dt));
     });
   });
   byId('step-back').addEventListener('click', () => clock.stepBack());

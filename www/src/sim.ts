@@ -239,9 +239,12 @@ export class Lab {
   /** Advances every pane by `n` physics steps (past the end only while a drone is held). */
   step(n: number): void {
     for (let k = 0; k < n; k++) {
-      if (this.held === null && this.done) break;
+      // Over recorded ground the run goes on as it was recorded, even past its end (a drag
+      // after the end was recorded too).
+      const replaying = this.tick < this.horizon;
+      if (this.held === null && !replaying && this.done) break;
       for (const p of this.panes) {
-        if (this.held) p.sim.stepAlways(1);
+        if (this.held || replaying) p.sim.stepAlways(1);
         else p.sim.step(1);
       }
       if (this.tick % TRAIL_EVERY_STEPS === 0) {
@@ -269,6 +272,17 @@ export class Lab {
       p.sim.seek(t);
       p.refresh();
     }
+  }
+
+  /** Seeks by slices of at most `steps` physics steps (see App.seek): back to the start first
+   * when the target is behind; returns whether `tick` is reached. */
+  seekSlice(tick: number, steps: number): boolean {
+    this.drop();
+    const t = Math.max(0, Math.round(tick));
+    if (t < this.tick) this.seek(0);
+    const before = this.tick;
+    this.step(Math.min(steps, t - this.tick));
+    return this.tick >= t || this.tick === before;
   }
 
   /** After an input: if it came in the past, the recorded future is gone, and so are the
