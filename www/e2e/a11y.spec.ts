@@ -84,13 +84,16 @@ test('at 1400 x 1050 everything but the lower sidebar is above the fold; a lands
   expect(Math.abs(a.y - b.y)).toBeLessThan(1);
 });
 
-test('projector mode: larger strokes, controls out of the way until wanted, Escape leaves', async ({ page }) => {
+test('projector mode: controls out of the way until wanted, Escape leaves', async ({ page }) => {
   await open(page, './?scenario=HO');
   await page.getByRole('button', { name: 'Projector' }).click();
   await expect(page.locator('body')).toHaveClass(/projector/);
-  expect(await page.locator('#transport').evaluate((e) => getComputedStyle(e).opacity)).toBe('0');
+  // The clock is tucked under the bottom edge, all but a strip of it...
+  const top = () => page.locator('#transport').evaluate((e) => e.getBoundingClientRect().top);
+  expect(await top()).toBeGreaterThan(1000 - 20);
+  // ... and comes out for the keyboard's focus (or the pointer).
   await page.locator('#play').focus();
-  expect(await page.locator('#transport').evaluate((e) => getComputedStyle(e).opacity)).toBe('1');
+  await expect.poll(top).toBeLessThan(1000 - 30);
   await page.locator('#play').blur();
   await page.keyboard.press('Escape');
   await expect(page.locator('body')).not.toHaveClass(/projector/);

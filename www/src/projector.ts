@@ -20,7 +20,12 @@ export function wireProjector(app: App): void {
     // The layout changes size: the canvases follow on the next frame.
     requestAnimationFrame(() => app.resize(false));
   };
-  b.addEventListener('click', () => set(!document.body.classList.contains('projector')));
+  b.addEventListener('click', (e) => {
+    set(!document.body.classList.contains('projector'));
+    // A mouse click leaves the focus on the button, which would hold the header out; a key
+    // press keeps it there, so a keyboard user keeps their place.
+    if (e.detail > 0) b.blur();
+  });
   document.addEventListener('fullscreenchange', () => {
     if (!document.fullscreenElement && document.body.classList.contains('projector')) set(false);
   });
