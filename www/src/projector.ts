@@ -30,6 +30,10 @@ export function wireProjector(app: App): void {
     if (!document.fullscreenElement && document.body.classList.contains('projector')) set(false);
   });
   document.addEventListener('keydown', (e) => {
-    if (e.key === 'Escape' && document.body.classList.contains('projector')) set(false);
+    if (e.key === 'Escape' && document.body.classList.contains('projector') && !document.querySelector('dialog[open]')) {
+      // This Escape only leaves projector mode (it does not also stop the inspection).
+      e.stopImmediatePropagation();
+      set(false);
+    }
   });
 }
