@@ -4,7 +4,7 @@
 use clap::{Parser, Subcommand};
 use dffp::experiments::sweep::{self, SweepGrid, SweepResult};
 use dffp::experiments::{self, compare, tables, text};
-use dffp::request::resolve_run;
+use dffp::request::{resolve_run, Resolved};
 use dffp::scenario::source::{is_file_name, parse_seed, ScenarioSource};
 use dffp::scenario::{self, random};
 use dffp::sim;
@@ -128,6 +128,26 @@ enum Cmd {
     },
     /// One control step per JSON line on stdin, one JSON line out (see the README).
     Step,
+    /// One drone's control step at a given time, taken apart: the lab's step inspector.
+    Inspect {
+        /// A built-in name, `random`, or a .json / .kml file.
+        #[arg(long)]
+        scenario: String,
+        /// none, ffp or dffp.
+        #[arg(long, default_value = "dffp")]
+        protocol: String,
+        /// Drones, for `--scenario random`.
+        #[arg(long)]
+        drones: Option<usize>,
+        /// Simulated time, s (rounded to the 0.02 s physics step), flown unattended.
+        #[arg(long)]
+        time: f64,
+        /// The drone: its id or its index from 0.
+        #[arg(long)]
+        drone: String,
+        #[command(flatten)]
+        common: Common,
+    },
     /// Speed: steps per second and real-time factor for 2 to 1000 drones, and the sweep's time.
     Bench {
         /// Print JSON.
@@ -184,15 +204,20 @@ fn json<T: serde::Serialize>(v: &T) -> String {
     serde_json::to_string(v).unwrap_or_default()
 }
 
-fn cmd_run(spec: &str, protocol: &str, drones: Option<usize>, c: &Common) -> Result<()> {
+/// A run's inputs from the command line, resolved by the core as `dffp.run` resolves them.
+fn resolve(spec: &str, protocol: &str, drones: Option<usize>, c: &Common) -> Result<Resolved> {
     let seed = parse_seed(&c.seed)?;
-    let r = resolve_run(
+    resolve_run(
         &source(spec)?,
         protocol,
         Some(params_with(&c.params, c.ardusim)?),
         Some(seed),
         drones,
-    )?;
+    )
+}
+
+fn cmd_run(spec: &str, protocol: &str, drones: Option<usize>, c: &Common) -> Result<()> {
+    let r = resolve(spec, protocol, drones, c)?;
     let report = sim::run(&r.scenario, r.protocol, &r.params, r.seed)?;
     out(&if c.json {
         json(&report)
@@ -330,6 +355,26 @@ fn cmd_sweep(c: &Common, csv: &Option<String>, top: usize) -> Result<()> {
         json(&result)
     } else {
         text::sweep(&result, top, params.metrics.collision_distance_m)
+    });
+    Ok(())
+}
+
+fn cmd_inspect(
+    spec: &str,
+    protocol: &str,
+    drones: Option<usize>,
+    time: f64,
+    drone: &str,
+    c: &Common,
+) -> Result<()> {
+    let r = resolve(spec, protocol, drones, c)?;
+    let got = sim::inspect::inspect_at(&r.scenario, r.protocol, &r.params, r.seed, time, drone)?;
+    out(&match (&got, c.json) {
+        (_, true) => json(&got),
+        (Some(i), false) => i.to_text(),
+        (None, false) => format!(
+            "{drone} has no control step to show at {time} s (waiting to depart, landing, or done)"
+        ),
     });
     Ok(())
 }
@@ -507,6 +552,14 @@ pub fn main() -> ExitCode {
         } => cmd_compare(protocols, scenarios, *seeds, params, *ardusim, *json),
         Cmd::Sweep { common, csv, top } => cmd_sweep(common, csv, *top),
         Cmd::Step => cmd_step(),
+        Cmd::Inspect {
+            scenario,
+            protocol,
+            drones,
+            time,
+            drone,
+            common,
+        } => cmd_inspect(scenario, protocol, *drones, *time, drone, common),
         Cmd::Bench { json, seconds } => cmd_bench(*json, *seconds),
     };
     match r {

@@ -5,8 +5,10 @@
 //! - [`sdffp`]: our safe variant of D-FFP (not the thesis's).
 //! - [`orca`]: horizontal ORCA, the velocity-obstacle reference.
 //! - `none`: attraction only, the baseline for the time overhead.
+//! - [`explain`]: one control step taken apart term by term, for the lab's step inspector.
 
 pub mod dffp;
+pub mod explain;
 pub mod ffp;
 pub mod orca;
 pub mod sdffp;
@@ -20,7 +22,7 @@ use std::f64::consts::PI;
 pub use dffp::VirtualLimits;
 
 /// Which avoidance law a cooperating drone flies.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize, ts_rs::TS)]
 #[serde(rename_all = "lowercase")]
 pub enum Protocol {
     /// Attraction only: the no-avoidance baseline.
@@ -36,7 +38,8 @@ pub enum Protocol {
 }
 
 impl Protocol {
-    /// Every protocol, in the order the tables print them.
+    /// Every protocol, in the order the tables print them (and their codes in the lab's flat
+    /// records: the place in this list).
     pub const ALL: [Protocol; 5] = [
         Protocol::None,
         Protocol::Ffp,
@@ -221,12 +224,19 @@ pub fn unit_or(v: DVec3, fallback: DVec3) -> DVec3 {
     }
 }
 
+/// The attraction's slow-down factor at `dist` m from the waypoint: 1 from t_dist on, 0.5 inside.
+pub fn beta(dist: f64, p: &Params) -> f64 {
+    if dist >= p.control.t_dist {
+        1.0
+    } else {
+        0.5
+    }
+}
+
 /// attraction = unit(target - pos) * max_speed * beta, beta = 1 beyond t_dist and 0.5 inside.
 pub fn attraction(pos: DVec3, target: DVec3, p: &Params) -> DVec3 {
     let to = target - pos;
-    let dist = to.length();
-    let beta = if dist >= p.control.t_dist { 1.0 } else { 0.5 };
-    unit_or(to, DVec3::ZERO) * (p.control.max_speed * beta)
+    unit_or(to, DVec3::ZERO) * (p.control.max_speed * beta(to.length(), p))
 }
 
 /// `v` rescaled to `max` if it is longer.

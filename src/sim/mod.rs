@@ -7,16 +7,20 @@
 //!
 //! One home per job: [`mission`] (the per-drone state machine), `neighbours` (which beacons a
 //! drone looks at), [`drag`] (the lab's hold and release), [`frame`] (the flat per-frame state
-//! the browser reads), [`report`] (the figures of a run); [`ardusim`] (the optional
-//! ArduSim-like model) and `tracks` (velocities from beacons) serve the additions of issue 10.
+//! the browser reads), [`report`] (the figures of a run), [`inspect`] (one drone's last control
+//! step taken apart), [`timeline`] (the run recorded: step back, scrub, key moments); [`ardusim`]
+//! (the optional ArduSim-like model) and `tracks` (velocities from beacons) serve the protocols
+//! that read velocities.
 
 pub mod ardusim;
 pub mod drag;
 mod field;
 pub mod frame;
+pub mod inspect;
 pub mod mission;
 pub(crate) mod neighbours;
 pub mod report;
+pub mod timeline;
 pub(crate) mod tracks;
 
 use crate::comms::Channel;
@@ -28,7 +32,7 @@ use crate::scenario::Scenario;
 use mission::phase;
 use neighbours::BeaconIndex;
 
-pub use mission::{Drone, Status};
+pub use mission::{Drone, Status, StepRecord};
 pub use report::{
     baseline, baseline_time, round6, run, run_with_baseline, Baseline, DroneReport, RunReport,
 };
@@ -298,18 +302,13 @@ impl World {
         }
         self.motion.clear();
         if protocol.uses_motion() {
-            let window = match protocol {
-                Protocol::Orca => self.params.orca.velocity_window_s,
-                _ => self.params.sdffp.velocity_window_s,
-            };
-            let dt = self.params.drone.physics_dt_s;
             tracks::estimate(
                 i,
                 &self.obstacles,
                 &mut self.channel,
                 self.tick,
-                (window / dt).round() as u64,
-                dt,
+                tracks::window_ticks(protocol, &self.params),
+                self.params.drone.physics_dt_s,
                 &mut self.motion,
             );
         }
@@ -328,6 +327,13 @@ impl World {
         if let Some(d) = self.drones.get_mut(i) {
             d.limits = c.limits;
             d.control = c;
+            d.last_step = Some(StepRecord {
+                tick: self.tick,
+                protocol,
+                own,
+                target,
+                own_vel,
+            });
         }
     }
 

@@ -55,7 +55,10 @@ impl BeaconIndex {
                 continue;
             }
             if let Some(b) = channel.heard(i, j, tick) {
-                if !b.landed {
+                // Within the protocol's reach in 3-D: beyond it an obstacle pushes nothing, and
+                // a set that does not depend on the grid's cells is one the inspector can
+                // rebuild exactly (sim/inspect.rs uses the same test).
+                if !b.landed && b.pos.distance(pos) <= reach {
                     out.push(Obstacle {
                         pos: b.pos,
                         heading: b.heading,

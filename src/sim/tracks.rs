@@ -5,8 +5,18 @@
 //! window the estimate is off by about 0.7 m/s per axis; lost beacons only stretch the span.
 
 use crate::comms::Channel;
-use crate::protocol::Obstacle;
+use crate::params::Params;
+use crate::protocol::{Obstacle, Protocol};
 use glam::DVec3;
+
+/// The velocity window of `protocol` in physics steps (SD-FFP's or ORCA's `velocity_window_s`).
+pub(crate) fn window_ticks(protocol: Protocol, p: &Params) -> u64 {
+    let window = match protocol {
+        Protocol::Orca => p.orca.velocity_window_s,
+        _ => p.sdffp.velocity_window_s,
+    };
+    (window / p.drone.physics_dt_s).round() as u64
+}
 
 /// Fills `out` with one velocity per obstacle (m/s, zero when drone `i` has not held two
 /// different beacons of it `window_ticks` apart), in the obstacles' order.
@@ -36,7 +46,6 @@ pub(crate) fn estimate(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::params::Params;
 
     #[test]
     fn constant_velocity_is_recovered() {

@@ -26,10 +26,12 @@ test('a minute of fuzzing leaves a live page with the CLI numbers', async ({ pag
   for (const bad of ['NaN', 'undefined', 'Infinity']) expect(text, `"${bad}" on the page`).not.toContain(bad);
   await expect(page.locator('#crash')).toBeHidden();
 
-  // Back to the thesis's parameters, FFP | D-FFP and seed 5: Play moves the clock...
+  // Back to the thesis's parameters, FFP | D-FFP, seed 5 and 4x (the fuzz may leave it at
+  // 0.25x): Play moves the clock...
   await page.getByRole('button', { name: 'Thesis defaults' }).click();
   await page.getByLabel('Protocol of the left pane').selectOption('ffp');
   await page.getByLabel('Protocol of the right pane').selectOption('dffp');
+  await page.selectOption('#speed', '4');
   await page.evaluate(() => window.dffp.lab.load('CR90', { seed: 5 }));
   await page.locator('#speed').selectOption('1');
   await page.evaluate(() => window.dffp.lab.play());

@@ -1,10 +1,11 @@
 // The figures under each pane (time, overhead against the no-avoidance baseline, minimum
 // separation, possible collisions, status; then the field's: conflicts and losses of
 // separation now and in all, IPR, DEP, route efficiency) and the line that compares the panes.
+// A figure below the collision distance is bold, red and marked ⚠ (not colour alone).
 
 import { byId } from './dom';
+import { shortName } from './protocols';
 import type { Lab } from './sim';
-import { SHORT as NAMES } from './protocols';
 import type { RunReport } from './types';
 
 function fmt(v: number | null | undefined, d = 2): string {
@@ -28,12 +29,12 @@ export function renderMetrics(lab: Lab, safety: number): void {
     box.innerHTML =
       `<span><b>Time</b><span data-m="time">${fmt(elapsed, 1)}</span> s</span>` +
       `<span><b>Overhead</b><span data-m="overhead">${over}</span> s</span>` +
-      `<span><b>Min separation</b><span data-m="minsep" class="${min !== null && min < safety ? 'bad' : ''}">${fmt(min)}</span> m</span>` +
-      `<span><b>Possible collisions</b><span data-m="collisions" class="${r.possible_collisions ? 'bad' : ''}">${r.possible_collisions}</span></span>` +
+      `<span><b>Min separation</b><span data-m="minsep" class="${min !== null && min < safety ? 'bad' : ''}">${fmt(min)}</span> m${min !== null && min < safety ? ' <span class="warn" aria-label="below the collision distance">⚠</span>' : ''}</span>` +
+      `<span><b>Possible collisions</b><span data-m="collisions" class="${r.possible_collisions ? 'bad' : ''}">${r.possible_collisions}</span>${r.possible_collisions ? ' <span class="warn" aria-hidden="true">⚠</span>' : ''}</span>` +
       `<span><b>Status</b><span data-m="status">${finished ? 'finished' : timedOut ? 'time limit — not finished' : 'flying'}</span></span>` +
       fieldMetrics(r, p.sim.liveCounts());
   });
-  byId('compare').textContent = compareLine(lab.panes.map((p) => p.report!), lab.panes.map((p) => NAMES[p.protocol]), base);
+  byId('compare').textContent = compareLine(lab.panes.map((p) => p.report!), lab.panes.map((p) => shortName(p.protocol)), base);
 }
 
 function compareLine(reports: RunReport[], names: string[], base: number | null): string {

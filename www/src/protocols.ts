@@ -33,3 +33,14 @@ export function fieldSection(p: ProtocolName): 'ffp' | 'dffp' | null {
 export function drawsLobe(p: ProtocolName): boolean {
   return fieldSection(p) === 'dffp';
 }
+
+/** The short name of a protocol, for labels and sentences (a name this page does not know, from
+ * a newer core, is shown as it is). */
+export function shortName(protocol: string): string {
+  return SHORT[protocol as ProtocolName] ?? protocol.toUpperCase();
+}
+
+/** The pane title of a protocol. */
+export function title(protocol: string): string {
+  return TITLES[protocol as ProtocolName] ?? protocol.toUpperCase();
+}
