@@ -6,7 +6,8 @@ use dffp::experiments::sweep::{self, SweepGrid, SweepResult};
 use dffp::experiments::{self, text};
 use dffp::request::resolve_run;
 use dffp::scenario::source::{is_file_name, parse_seed, ScenarioSource};
-use dffp::scenario::{self, random};
+use dffp::scenario::random::{self, Area};
+use dffp::scenario::{self};
 use dffp::sim;
 use dffp::{Error, Params, Protocol, Result, Scenario, World};
 use std::io::{self, BufRead, Write};
@@ -37,6 +38,31 @@ struct Common {
     json: bool,
 }
 
+/// What `--scenario random` takes besides the seed.
+#[derive(clap::Args)]
+struct RandomArgs {
+    /// Drones, for `random`.
+    #[arg(long)]
+    drones: Option<usize>,
+    /// Where `random` starts its drones: `ardusim` (its 784 m x 1390 m area, table 5.2's set-up)
+    /// or `auto` (an area that keeps table 5.2's 50-drone density, about 45.9 per km², at any N).
+    #[arg(long)]
+    area: Option<String>,
+    /// As `--area auto`, at this many drones per km².
+    #[arg(long, conflicts_with = "area")]
+    density: Option<f64>,
+}
+
+impl RandomArgs {
+    fn area(&self) -> Result<Option<Area>> {
+        match (&self.area, self.density) {
+            (Some(a), _) => Area::parse(a).map(Some),
+            (None, Some(d)) => Area::density(d).map(Some),
+            (None, None) => Ok(None),
+        }
+    }
+}
+
 #[derive(Subcommand)]
 enum Cmd {
     /// List the built-in scenarios.
@@ -49,9 +75,8 @@ enum Cmd {
     Show {
         /// A built-in name, `random`, or a .kml file.
         scenario: String,
-        /// Drones, for `random`.
-        #[arg(long)]
-        drones: Option<usize>,
+        #[command(flatten)]
+        random: RandomArgs,
         /// Seed, for `random` (0 to 2^53 - 1).
         #[arg(long, default_value = "5")]
         seed: String,
@@ -66,9 +91,8 @@ enum Cmd {
         /// none, ffp or dffp.
         #[arg(long, default_value = "dffp")]
         protocol: String,
-        /// Drones, for `--scenario random`.
-        #[arg(long)]
-        drones: Option<usize>,
+        #[command(flatten)]
+        random: RandomArgs,
         #[command(flatten)]
         common: Common,
     },
@@ -95,7 +119,7 @@ enum Cmd {
     },
     /// One control step per JSON line on stdin, one JSON line out (see the README).
     Step,
-    /// Speed: steps per second and real-time factor for 2 to 1000 drones, and the sweep's time.
+    /// Speed: steps per second and real-time factor for 2 to 10,000 drones, and the sweep's time.
     Bench {
         /// Print JSON.
         #[arg(long)]
@@ -136,22 +160,23 @@ fn source(spec: &str) -> Result<ScenarioSource> {
     }
 }
 
-fn load_scenario(spec: &str, drones: Option<usize>, seed: u64) -> Result<Scenario> {
-    scenario::resolve(&source(spec)?, drones, seed)
+fn load_scenario(spec: &str, random: &RandomArgs, seed: u64) -> Result<Scenario> {
+    scenario::resolve(&source(spec)?, random.drones, random.area()?, seed)
 }
 
 fn json<T: serde::Serialize>(v: &T) -> String {
     serde_json::to_string(v).unwrap_or_default()
 }
 
-fn cmd_run(spec: &str, protocol: &str, drones: Option<usize>, c: &Common) -> Result<()> {
+fn cmd_run(spec: &str, protocol: &str, random: &RandomArgs, c: &Common) -> Result<()> {
     let seed = parse_seed(&c.seed)?;
     let r = resolve_run(
         &source(spec)?,
         protocol,
         Some(load_params(&c.params)?),
         Some(seed),
-        drones,
+        random.drones,
+        random.area()?,
     )?;
     let report = sim::run(&r.scenario, r.protocol, &r.params, r.seed)?;
     out(&if c.json {
@@ -272,12 +297,25 @@ fn cmd_step() -> Result<()> {
 #[derive(serde::Serialize)]
 struct BenchRow {
     drones: usize,
+    area: String,
     simulated_s: f64,
     wall_s: f64,
     steps_per_s: f64,
     drone_steps_per_s: f64,
     real_time_factor: f64,
 }
+
+/// The bench's random missions: table 5.2's set-up (ArduSim's area, denser with N) up to 1,000
+/// drones, then 1,000 and 10,000 at the 50-drone density, where large N means something.
+const BENCH_SIZES: [(usize, Area); 7] = [
+    (2, Area::Ardusim),
+    (10, Area::Ardusim),
+    (50, Area::Ardusim),
+    (200, Area::Ardusim),
+    (1000, Area::Ardusim),
+    (1000, Area::Auto),
+    (10_000, Area::Auto),
+];
 
 fn cmd_bench(as_json: bool, seconds: f64) -> Result<()> {
     if !(seconds.is_finite() && seconds > 0.0 && seconds <= 3600.0) {
@@ -288,24 +326,21 @@ fn cmd_bench(as_json: bool, seconds: f64) -> Result<()> {
     }
     let params = Params::default();
     let mut rows = Vec::new();
-    for n in [2usize, 10, 50, 200, 1000] {
-        let s = random::generate(n, random::DEFAULT_SEED)?;
+    for (n, area) in BENCH_SIZES {
+        let s = random::generate_in(n, random::DEFAULT_SEED, area)?;
         let mut w = World::new(&s, Protocol::Dffp, &params, random::DEFAULT_SEED)?;
         let ticks = (seconds / params.drone.physics_dt_s).round() as u64;
         let t0 = Instant::now();
-        let mut done = 0;
-        while done < ticks {
-            w.step();
-            done += 1;
-        }
+        w.advance(ticks);
         let wall = t0.elapsed().as_secs_f64().max(1e-9);
         let sim_s = w.time_s();
         rows.push(BenchRow {
             drones: n,
+            area: area.to_string(),
             simulated_s: sim_s,
             wall_s: wall,
-            steps_per_s: done as f64 / wall,
-            drone_steps_per_s: (done as f64 * n as f64) / wall,
+            steps_per_s: ticks as f64 / wall,
+            drone_steps_per_s: (ticks as f64 * n as f64) / wall,
             real_time_factor: sim_s / wall,
         });
     }
@@ -320,15 +355,16 @@ fn cmd_bench(as_json: bool, seconds: f64) -> Result<()> {
         "D-FFP random missions, {seconds} simulated s each, physics step {} s:",
         params.drone.physics_dt_s
     ));
-    out("drones   wall s   steps/s   drone-steps/s   real-time factor");
+    out("drones  area       wall s   steps/s   drone-steps/s   real-time factor");
     for r in &rows {
         out(&format!(
-            "{:>6} {:>8.3} {:>9.0} {:>15.0} {:>17.1}x",
-            r.drones, r.wall_s, r.steps_per_s, r.drone_steps_per_s, r.real_time_factor
+            "{:>6}  {:<8} {:>8.3} {:>9.0} {:>15.0} {:>17.1}x",
+            r.drones, r.area, r.wall_s, r.steps_per_s, r.drone_steps_per_s, r.real_time_factor
         ));
     }
     out(&format!(
-        "Sweep (324 missions): {sweep_wall:.2} s wall time."
+        "Sweep (324 missions): {sweep_wall:.2} s wall time. Area auto: {:.1} drones per km², table 5.2's 50-drone case.",
+        random::auto_density_per_km2()
     ));
     Ok(())
 }
@@ -384,10 +420,10 @@ pub fn main() -> ExitCode {
         Cmd::Scenarios { json } => cmd_scenarios(*json),
         Cmd::Show {
             scenario,
-            drones,
+            random,
             seed,
         } => parse_seed(seed)
-            .and_then(|seed| load_scenario(scenario, *drones, seed))
+            .and_then(|seed| load_scenario(scenario, random, seed))
             .map(|s| out(&s.to_json_pretty())),
         Cmd::Params => {
             out(&Params::default().to_json_pretty());
@@ -396,9 +432,9 @@ pub fn main() -> ExitCode {
         Cmd::Run {
             scenario,
             protocol,
-            drones,
+            random,
             common,
-        } => cmd_run(scenario, protocol, *drones, common),
+        } => cmd_run(scenario, protocol, random, common),
         Cmd::Table { common } => cmd_table(common),
         Cmd::Random { common } => cmd_random(common),
         Cmd::Sweep { common, csv, top } => cmd_sweep(common, csv, *top),

@@ -74,9 +74,9 @@ impl Channel {
         let seq = *next;
         *next += 1;
         let pos = if self.sigma > 0.0 {
-            let rng = self.noise.at(sender as u64, seq);
-            let (a, b) = gaussian_pair(rng);
-            let (c, _) = gaussian_pair(rng);
+            let mut rng = self.noise.at(sender as u64, seq);
+            let (a, b) = gaussian_pair(&mut rng);
+            let (c, _) = gaussian_pair(&mut rng);
             pos + DVec3::new(a, b, c) * self.sigma
         } else {
             pos
@@ -162,7 +162,7 @@ impl Channel {
 
     /// The beacon of `sender` that `receiver` holds at `tick`: the newest that arrived, was not
     /// lost on the way to this receiver, and is younger than the timeout.
-    pub fn heard(&mut self, receiver: usize, sender: usize, tick: u64) -> Option<Beacon> {
+    pub fn heard(&self, receiver: usize, sender: usize, tick: u64) -> Option<Beacon> {
         if !self.lossy() {
             return self.newest_delivered(sender, tick).copied();
         }
@@ -171,7 +171,7 @@ impl Channel {
         for b in history.iter().rev() {
             match usable(b, tick, self.latency_ticks, self.timeout_ticks) {
                 Some(true) => {
-                    if uniform(self.loss_streams.at(stream, b.seq)) >= self.loss {
+                    if uniform(&mut self.loss_streams.at(stream, b.seq)) >= self.loss {
                         return Some(*b);
                     }
                 }

@@ -5,7 +5,7 @@
 use crate::error::{Error, Result};
 use crate::params::Params;
 use crate::protocol::Protocol;
-use crate::scenario::random::DEFAULT_SEED;
+use crate::scenario::random::{Area, DEFAULT_SEED};
 use crate::scenario::source::{resolve, seed_from_f64, ScenarioSource};
 use crate::scenario::Scenario;
 use crate::sim::{run, RunReport};
@@ -15,7 +15,8 @@ fn default_protocol() -> String {
     "dffp".to_string()
 }
 
-/// What `dffp.run()` takes; the defaults are `dffp run`'s (protocol dffp, seed 5, default parameters).
+/// What `dffp.run()` takes; the defaults are `dffp run`'s (protocol dffp, seed 5, default
+/// parameters, ArduSim's area for `random`).
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct RunRequest {
@@ -33,6 +34,10 @@ pub struct RunRequest {
     /// Drones, for `random`.
     #[serde(default)]
     pub drones: Option<usize>,
+    /// Where `random` draws its missions: `"ardusim"` (the default), `"auto"` (table 5.2's
+    /// 50-drone density at any N) or `{"density": drones per km²}`.
+    #[serde(default)]
+    pub area: Option<Area>,
 }
 
 /// A run's inputs, resolved and checked.
@@ -50,19 +55,20 @@ pub struct Resolved {
 
 /// Resolves a run's inputs the one way the command line, `dffp.run` and the live page share:
 /// the protocol by name, the seed (default 5), the parameters (checked; default when absent),
-/// then the scenario from its source with the drone count and seed.
+/// then the scenario from its source with the drone count, area and seed.
 pub fn resolve_run(
     source: &ScenarioSource,
     protocol: &str,
     params: Option<Params>,
     seed: Option<u64>,
     drones: Option<usize>,
+    area: Option<Area>,
 ) -> Result<Resolved> {
     let protocol = Protocol::parse(protocol)?;
     let seed = seed.unwrap_or(DEFAULT_SEED);
     let params = params.unwrap_or_default();
     params.validate().map_err(|e| e.context("params"))?;
-    let scenario = resolve(source, drones, seed)?;
+    let scenario = resolve(source, drones, area, seed)?;
     Ok(Resolved {
         scenario,
         protocol,
@@ -81,6 +87,7 @@ impl RunRequest {
             self.params.clone(),
             seed,
             self.drones,
+            self.area,
         )
     }
 
@@ -131,6 +138,19 @@ mod tests {
                 "{e}"
             );
         }
+    }
+
+    #[test]
+    fn area_auto_and_density() {
+        let r = parse_request(r#"{"scenario": "random", "drones": 60, "area": "auto"}"#).unwrap();
+        let s = r.resolve().unwrap().scenario;
+        assert_eq!(s, crate::scenario::random::generate_in(60, 5, Area::Auto).unwrap());
+        let r = parse_request(r#"{"scenario": "random", "area": {"density": 200}}"#).unwrap();
+        assert!(r.resolve().unwrap().scenario.description.contains("200.0 per km²"));
+        let r = parse_request(r#"{"scenario": "random", "area": {"density": -2}}"#).unwrap();
+        assert!(r.resolve().unwrap_err().message().starts_with("density: must be"));
+        let e = parse_request(r#"{"scenario": "random", "area": "big"}"#).unwrap_err();
+        assert!(e.message().starts_with("run: area: unknown variant `big`"), "{e}");
     }
 
     #[test]

@@ -19,29 +19,78 @@ pub enum Purpose {
     Mission = 3,
 }
 
+/// Anything that hands out random 64-bit words: a keyed [`Slot`] or a sequential ChaCha8Rng.
+pub trait Words {
+    /// The next 64 random bits.
+    fn next_word(&mut self) -> u64;
+}
+
+impl Words for ChaCha8Rng {
+    fn next_word(&mut self) -> u64 {
+        self.next_u64()
+    }
+}
+
 /// A keyed family of ChaCha8 streams.
 #[derive(Debug, Clone)]
 pub struct Streams {
+    /// The ChaCha8 key, as rand_chacha derives it from the seed.
+    key: [u32; 8],
     rng: ChaCha8Rng,
 }
 
-/// Words reserved for each counter slot: 8 u64 draws, enough for 3 Gaussians and spare.
-const WORDS_PER_SLOT: u128 = 16;
+/// The draws of one counter slot: one ChaCha8 block of 16 32-bit words, read 64 bits at a time
+/// (8 draws, enough for 3 Gaussians and spare). Slot `counter` is block `counter` of its stream,
+/// what `ChaCha8Rng::set_word_pos(counter * 16)` reads; past its 8 draws it carries on into the
+/// next block, as that generator would.
+#[derive(Debug, Clone)]
+pub struct Slot<'a> {
+    key: &'a [u32; 8],
+    stream: u64,
+    block: u64,
+    words: [u32; 16],
+    next: usize,
+}
+
+impl Words for Slot<'_> {
+    fn next_word(&mut self) -> u64 {
+        if self.next + 1 >= self.words.len() {
+            self.block = self.block.wrapping_add(1);
+            self.words = chacha8_block(self.key, self.block, self.stream);
+            self.next = 0;
+        }
+        let at = self.next;
+        self.next += 2;
+        let lo = self.words.get(at).copied().unwrap_or(0);
+        let hi = self.words.get(at + 1).copied().unwrap_or(0);
+        (u64::from(hi) << 32) | u64::from(lo)
+    }
+}
 
 impl Streams {
     /// The streams for `purpose` under `seed`.
     pub fn new(seed: u64, purpose: Purpose) -> Self {
         let key = seed ^ (purpose as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15);
-        Streams {
-            rng: ChaCha8Rng::seed_from_u64(key),
+        let rng = ChaCha8Rng::seed_from_u64(key);
+        let bytes = rng.get_seed();
+        let mut key = [0u32; 8];
+        for (k, b) in key.iter_mut().zip(bytes.chunks_exact(4)) {
+            *k = u32::from_le_bytes([b[0], b[1], b[2], b[3]]);
         }
+        Streams { key, rng }
     }
 
-    /// The generator positioned at slot `counter` of stream `stream`.
-    pub fn at(&mut self, stream: u64, counter: u64) -> &mut ChaCha8Rng {
-        self.rng.set_stream(stream);
-        self.rng.set_word_pos(counter as u128 * WORDS_PER_SLOT);
-        &mut self.rng
+    /// The draws at slot `counter` of stream `stream`: one ChaCha8 block, computed on its own.
+    /// The same numbers as a `ChaCha8Rng` on that stream at word `counter * 16`, for a quarter of
+    /// the work (that generator refills four blocks at a time, for sequential use).
+    pub fn at(&self, stream: u64, counter: u64) -> Slot<'_> {
+        Slot {
+            key: &self.key,
+            stream,
+            block: counter,
+            words: chacha8_block(&self.key, counter, stream),
+            next: 0,
+        }
     }
 
     /// The generator where it is, for sequential use.
@@ -50,13 +99,68 @@ impl Streams {
     }
 }
 
+/// One ChaCha quarter round.
+#[inline(always)]
+fn quarter(mut a: u32, mut b: u32, mut c: u32, mut d: u32) -> (u32, u32, u32, u32) {
+    a = a.wrapping_add(b);
+    d = (d ^ a).rotate_left(16);
+    c = c.wrapping_add(d);
+    b = (b ^ c).rotate_left(12);
+    a = a.wrapping_add(b);
+    d = (d ^ a).rotate_left(8);
+    c = c.wrapping_add(d);
+    b = (b ^ c).rotate_left(7);
+    (a, b, c, d)
+}
+
+/// Block `block` of ChaCha8 (Bernstein's original layout, as rand_chacha: a 64-bit block
+/// counter in words 12-13 and a 64-bit stream in words 14-15) under `key`. Written out because
+/// the keyed draws need one block at a time; a test checks it against rand_chacha's output.
+#[inline]
+pub fn chacha8_block(key: &[u32; 8], block: u64, stream: u64) -> [u32; 16] {
+    let [k0, k1, k2, k3, k4, k5, k6, k7] = *key;
+    let init = [
+        0x6170_7865,
+        0x3320_646e,
+        0x7962_2d32,
+        0x6b20_6574,
+        k0,
+        k1,
+        k2,
+        k3,
+        k4,
+        k5,
+        k6,
+        k7,
+        block as u32,
+        (block >> 32) as u32,
+        stream as u32,
+        (stream >> 32) as u32,
+    ];
+    let mut x = init;
+    for _ in 0..4 {
+        (x[0], x[4], x[8], x[12]) = quarter(x[0], x[4], x[8], x[12]);
+        (x[1], x[5], x[9], x[13]) = quarter(x[1], x[5], x[9], x[13]);
+        (x[2], x[6], x[10], x[14]) = quarter(x[2], x[6], x[10], x[14]);
+        (x[3], x[7], x[11], x[15]) = quarter(x[3], x[7], x[11], x[15]);
+        (x[0], x[5], x[10], x[15]) = quarter(x[0], x[5], x[10], x[15]);
+        (x[1], x[6], x[11], x[12]) = quarter(x[1], x[6], x[11], x[12]);
+        (x[2], x[7], x[8], x[13]) = quarter(x[2], x[7], x[8], x[13]);
+        (x[3], x[4], x[9], x[14]) = quarter(x[3], x[4], x[9], x[14]);
+    }
+    for (v, s) in x.iter_mut().zip(init) {
+        *v = v.wrapping_add(s);
+    }
+    x
+}
+
 /// A uniform number in [0, 1) with 53 random bits.
-pub fn uniform(rng: &mut ChaCha8Rng) -> f64 {
-    (rng.next_u64() >> 11) as f64 * (1.0 / (1u64 << 53) as f64)
+pub fn uniform(rng: &mut impl Words) -> f64 {
+    (rng.next_word() >> 11) as f64 * (1.0 / (1u64 << 53) as f64)
 }
 
 /// Two independent standard normal numbers (Box-Muller).
-pub fn gaussian_pair(rng: &mut ChaCha8Rng) -> (f64, f64) {
+pub fn gaussian_pair(rng: &mut impl Words) -> (f64, f64) {
     // 1 - u lies in (0, 1], so the logarithm is finite.
     let u1 = 1.0 - uniform(rng);
     let u2 = uniform(rng);
@@ -71,14 +175,33 @@ mod tests {
 
     #[test]
     fn addressed_draws_repeat() {
-        let mut s = Streams::new(5, Purpose::Noise);
-        let a = uniform(s.at(3, 17));
-        let _ = uniform(s.at(4, 1));
-        let b = uniform(s.at(3, 17));
+        let s = Streams::new(5, Purpose::Noise);
+        let a = uniform(&mut s.at(3, 17));
+        let _ = uniform(&mut s.at(4, 1));
+        let b = uniform(&mut s.at(3, 17));
         assert_eq!(a, b);
-        let c = uniform(s.at(3, 18));
+        let c = uniform(&mut s.at(3, 18));
         assert_ne!(a, c);
-        assert_ne!(uniform(Streams::new(6, Purpose::Noise).at(3, 17)), a);
+        assert_ne!(uniform(&mut Streams::new(6, Purpose::Noise).at(3, 17)), a);
+    }
+
+    #[test]
+    fn one_block_draws_are_rand_chachas() {
+        // The keyed slot gives exactly what rand_chacha's generator gives at that word, for
+        // every purpose, streams that use both halves of the nonce, and reads past one block.
+        for (seed, purpose) in [(5, Purpose::Noise), (0, Purpose::Loss), (u64::MAX, Purpose::Mission)] {
+            let s = Streams::new(seed, purpose);
+            let key = seed ^ (purpose as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15);
+            let mut reference = ChaCha8Rng::seed_from_u64(key);
+            for (stream, counter) in [(0, 0), (3, 17), (7 << 32 | 9, 123_456), (u64::MAX, u64::MAX / 16)] {
+                reference.set_stream(stream);
+                reference.set_word_pos(u128::from(counter) * 16);
+                let mut slot = s.at(stream, counter);
+                for k in 0..20 {
+                    assert_eq!(slot.next_word(), reference.next_u64(), "{stream} {counter} word {k}");
+                }
+            }
+        }
     }
 
     #[test]

@@ -17,6 +17,8 @@ pub struct Grid {
     ny: usize,
     starts: Vec<u32>,
     items: Vec<u32>,
+    /// The counting sort's fill cursors, kept so that a rebuild allocates nothing.
+    fill: Vec<u32>,
 }
 
 impl Grid {
@@ -54,6 +56,7 @@ impl Grid {
         self.ny = ((y1 - y0) / cell) as usize + 1;
         let ncells = self.nx * self.ny;
         self.starts.resize(ncells + 1, 0);
+        // The offsets are >= 0, so truncation is the floor.
         let key = |x: f64, y: f64| -> usize {
             let cx = (((x - x0) / cell) as usize).min(self.nx - 1);
             let cy = (((y - y0) / cell) as usize).min(self.ny - 1);
@@ -66,11 +69,12 @@ impl Grid {
             self.starts[i + 1] += self.starts[i];
         }
         self.items.resize(points.len(), 0);
-        let mut fill = self.starts.clone();
+        self.fill.clear();
+        self.fill.extend_from_slice(&self.starts);
         for &(id, x, y) in points {
             let k = key(x, y);
-            self.items[fill[k] as usize] = id;
-            fill[k] += 1;
+            self.items[self.fill[k] as usize] = id;
+            self.fill[k] += 1;
         }
     }
 
@@ -86,13 +90,15 @@ impl Grid {
         if self.nx == 0 {
             return;
         }
+        // Cell coordinates of the square's edges: clamped into the grid, where truncation and
+        // floor agree (no call to a software floor on targets without SSE4.1).
         let span = |v: f64, v0: f64, n: usize| -> Option<(usize, usize)> {
-            let lo = ((v - r - v0) / self.cell).floor();
-            let hi = ((v + r - v0) / self.cell).floor();
-            if hi < 0.0 || lo > (n - 1) as f64 {
+            let lo = (v - r - v0) / self.cell;
+            let hi = (v + r - v0) / self.cell;
+            if !(hi >= 0.0 && lo < n as f64) {
                 return None;
             }
-            Some((lo.max(0.0) as usize, (hi.min((n - 1) as f64)) as usize))
+            Some(((lo.max(0.0) as usize).min(n - 1), (hi as usize).min(n - 1)))
         };
         let (Some((cx0, cx1)), Some((cy0, cy1))) =
             (span(x, self.min_x, self.nx), span(y, self.min_y, self.ny))

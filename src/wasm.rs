@@ -80,17 +80,25 @@ pub fn scenarios() -> JsValue {
     to_js(&catalog())
 }
 
-/// A scenario object: a built-in name, or `random` with `drones` and `seed` (as the CLI resolves it).
+/// A scenario object: a built-in name, or `random` with `drones`, `seed` and `area` (`"ardusim"`,
+/// `"auto"` or `{density}`, as a request's `area`), resolved as the CLI resolves it.
 #[wasm_bindgen(js_name = getScenario)]
 pub fn get_scenario(
     name: &str,
     drones: Option<u32>,
     seed: Option<f64>,
+    area: JsValue,
 ) -> Result<JsValue, JsError> {
     let seed = seed_from(seed)?.unwrap_or(crate::scenario::random::DEFAULT_SEED);
+    let area = if area.is_undefined() || area.is_null() {
+        None
+    } else {
+        Some(from_js(area, "area")?)
+    };
     let s = resolve(
         &ScenarioSource::Name(name.to_string()),
         drones.map(|d| d as usize),
+        area,
         seed,
     )
     .map_err(js_err)?;
@@ -210,7 +218,7 @@ impl Sim {
         let source: ScenarioSource = from_js(scenario, "scenario")?;
         let params = params_from(params)?;
         let seed = seed_from(Some(seed))?;
-        let r = resolve_run(&source, protocol, Some(params), seed, None).map_err(js_err)?;
+        let r = resolve_run(&source, protocol, Some(params), seed, None, None).map_err(js_err)?;
         let world = World::new(&r.scenario, r.protocol, &r.params, r.seed).map_err(js_err)?;
         let mut sim = Sim {
             world,

@@ -7,25 +7,45 @@ use glam::DVec3;
 use std::collections::BTreeSet;
 
 /// Running separation measures over the airborne drones.
+///
+/// Exact, without comparing all pairs every step: each drone keeps a candidate list (a Verlet
+/// list, as molecular dynamics does) of the drones that were within its search radius plus
+/// [`SKIN_M`] when the lists were built; a step measures only those, and the lists are rebuilt
+/// once some drone has moved half the skin since. Between rebuilds no drone outside a list can
+/// have come within the radius, so every step sees exactly what an all-pairs search would.
 #[derive(Debug, Clone)]
 pub struct Separation {
     collision_distance: f64,
     per_drone: Vec<f64>,
     pairs: BTreeSet<(u32, u32)>,
+    /// The airborne drones at the last list build, (index, x, y), as indexed in `grid`.
     grid: Grid,
-    /// The airborne drones of the last snapshot, (index, x, y), as indexed in `grid`.
     points: Vec<(u32, f64, f64)>,
-    /// Every drone's position and whether it was airborne, at the last snapshot.
+    /// Every drone's position and whether it is airborne, at the last snapshot.
     pos: Vec<DVec3>,
     air: Vec<bool>,
-    /// Side of the square holding every indexed drone, m: no nearest-neighbour search goes past it.
+    /// Every drone's position, and whether it was airborne, at the last list build.
+    built_at: Vec<DVec3>,
+    built_air: Vec<bool>,
+    /// The largest horizontal distance any drone has moved since the lists were built, m.
+    drift: f64,
+    /// The lists are stale (never built, or the drone count changed).
+    stale: bool,
+    /// Candidate lists, one per drone: `cand[cand_start[i]..cand_start[i + 1]]`.
+    cand_start: Vec<u32>,
+    cand: Vec<u32>,
+    /// Side of the square holding every drone indexed at the last build, m: no
+    /// nearest-neighbour search goes past it (plus the drift).
     extent: f64,
-    near: Vec<u32>,
 }
 
 /// Cell size of the separation grid, m: a few collision distances, so that the usual query
 /// (a drone's minimum so far) spans one to four cells.
 const CELL_M: f64 = 50.0;
+/// How much further than its search radius a drone's candidate list reaches, m: the lists are
+/// rebuilt once a drone has moved half of it, every 25 steps or so at 10 m/s. Larger means
+/// fewer rebuilds and longer lists.
+pub const SKIN_M: f64 = 10.0;
 
 impl Separation {
     /// Nothing measured yet for `n` drones; pairs closer than `collision_distance` m count.
@@ -38,20 +58,66 @@ impl Separation {
             points: Vec::new(),
             pos: Vec::new(),
             air: Vec::new(),
+            built_at: Vec::new(),
+            built_air: Vec::new(),
+            drift: 0.0,
+            stale: true,
+            cand_start: Vec::new(),
+            cand: Vec::new(),
             extent: 0.0,
-            near: Vec::new(),
         }
     }
 
-    /// Takes a snapshot of `(position, airborne)` per drone and indexes the airborne ones,
-    /// measuring nothing.
+    /// Takes a snapshot of `(position, airborne)` per drone, measuring nothing; notes how far the
+    /// drones have moved since the lists were built, and rebuilds them when that is more than
+    /// half the skin (or a drone took off that was not listed).
     pub fn reindex(&mut self, drones: impl IntoIterator<Item = (DVec3, bool)>) {
         self.pos.clear();
         self.air.clear();
-        self.points.clear();
-        for (i, (p, a)) in drones.into_iter().enumerate() {
+        for (p, a) in drones {
             self.pos.push(p);
             self.air.push(a);
+        }
+        if !self.stale && self.built_at.len() == self.pos.len() {
+            let mut drift2: f64 = 0.0;
+            for (((p, b), &a), &was) in self
+                .pos
+                .iter()
+                .zip(&self.built_at)
+                .zip(&self.air)
+                .zip(&self.built_air)
+            {
+                // Landed drones are skipped where measured: only airborne ones count.
+                if a {
+                    let (dx, dy) = (p.x - b.x, p.y - b.y);
+                    drift2 = drift2.max(if was { dx * dx + dy * dy } else { f64::INFINITY });
+                }
+            }
+            self.drift = drift2.sqrt();
+            self.stale = self.drift > SKIN_M / 2.0;
+        } else {
+            self.stale = true;
+        }
+        if self.stale {
+            self.build();
+        }
+    }
+
+    /// The search radius of drone `i` with minimum `best` so far: its minimum or the collision
+    /// distance; a drone with no minimum yet uses its nearest neighbour now.
+    fn radius(&self, i: usize, best: f64) -> f64 {
+        let cd = self.collision_distance;
+        if best.is_finite() {
+            best.max(cd)
+        } else {
+            self.nearest(i).unwrap_or(f64::INFINITY).max(cd)
+        }
+    }
+
+    /// Indexes the airborne drones where they are and lists each one's candidates.
+    fn build(&mut self) {
+        self.points.clear();
+        for (i, (p, &a)) in self.pos.iter().zip(&self.air).enumerate() {
             if a {
                 self.points.push((i as u32, p.x, p.y));
             }
@@ -71,42 +137,58 @@ impl Separation {
             (x1 - x0).max(y1 - y0)
         };
         self.grid.build(&self.points, CELL_M);
-    }
-
-    /// Takes one snapshot of `(position, airborne)` per drone and measures it.
-    ///
-    /// Exact without comparing all pairs: a drone only looks for neighbours closer than its own
-    /// minimum so far (or the collision distance), which after the first steps is a few cells.
-    pub fn observe(&mut self, drones: impl IntoIterator<Item = (DVec3, bool)>) {
-        self.reindex(drones);
-        if self.points.len() < 2 {
-            return;
-        }
-        for &(i, x, y) in &self.points {
-            let i = i as usize;
-            let (Some(&best), Some(&pi)) = (self.per_drone.get(i), self.pos.get(i)) else {
-                continue;
-            };
-            let r = best.max(self.collision_distance);
-            self.near.clear();
-            self.grid.query(x, y, r, &mut self.near);
-            let mut best = best;
-            for &j in &self.near {
-                let j = j as usize;
-                let Some(&pj) = self.pos.get(j) else { continue };
-                if j == i {
-                    continue;
-                }
-                let d = pi.distance(pj);
-                if d < best {
-                    best = d;
-                }
-                if d < self.collision_distance && i < j {
-                    self.pairs.insert((i as u32, j as u32));
+        self.built_at.clone_from(&self.pos);
+        self.built_air.clone_from(&self.air);
+        self.drift = 0.0;
+        self.stale = false;
+        self.cand_start.clear();
+        self.cand.clear();
+        self.cand_start.push(0);
+        for i in 0..self.pos.len() {
+            let best = self.per_drone.get(i).copied().unwrap_or(f64::INFINITY);
+            if self.air.get(i).copied().unwrap_or(false) && self.points.len() >= 2 {
+                let r = self.radius(i, best) + SKIN_M;
+                let (cand, pos) = (&mut self.cand, &self.pos);
+                if let Some(p) = pos.get(i) {
+                    self.grid.visit(p.x, p.y, r, |j| {
+                        if j as usize != i {
+                            cand.push(j);
+                        }
+                    });
                 }
             }
-            if let Some(slot) = self.per_drone.get_mut(i) {
-                *slot = best;
+            self.cand_start.push(self.cand.len() as u32);
+        }
+    }
+
+    /// Takes one snapshot of `(position, airborne)` per drone and measures it: each airborne
+    /// drone against its candidates (see the type's documentation for why that is exact).
+    pub fn observe(&mut self, drones: impl IntoIterator<Item = (DVec3, bool)>) {
+        self.reindex(drones);
+        let cd = self.collision_distance;
+        for (i, (&pi, &ai)) in self.pos.iter().zip(&self.air).enumerate() {
+            let (Some(&a), Some(&b), Some(best)) = (
+                self.cand_start.get(i),
+                self.cand_start.get(i + 1),
+                self.per_drone.get_mut(i),
+            ) else {
+                continue;
+            };
+            if !ai {
+                continue;
+            }
+            for &j in self.cand.get(a as usize..b as usize).unwrap_or_default() {
+                let (Some(&pj), Some(true)) = (self.pos.get(j as usize), self.air.get(j as usize))
+                else {
+                    continue;
+                };
+                let d = pi.distance(pj);
+                if d < *best {
+                    *best = d;
+                }
+                if d < cd && (i as u32) < j {
+                    self.pairs.insert((i as u32, j));
+                }
             }
         }
     }
@@ -114,8 +196,9 @@ impl Separation {
     /// Distance from drone `i` to the nearest other airborne drone at the last snapshot, m;
     /// `None` when `i` is on the ground or alone in the air.
     ///
-    /// Searches squares of growing half-side r on the snapshot's grid: every drone within r in
-    /// 3-D lies inside the square, so the first square holding one within r is exact.
+    /// Searches squares of growing half-side r on the grid of the last build: every drone
+    /// within r in 3-D now was within r + drift of where it is indexed, so the first square
+    /// (widened by the drift) holding one within r is exact.
     pub fn nearest(&self, i: usize) -> Option<f64> {
         if !self.air.get(i).copied().unwrap_or(false) || self.points.len() < 2 {
             return None;
@@ -124,9 +207,10 @@ impl Separation {
         let mut r = CELL_M;
         loop {
             let mut best = f64::INFINITY;
-            self.grid.visit(pi.x, pi.y, r, |j| {
-                if j as usize != i {
-                    if let Some(pj) = self.pos.get(j as usize) {
+            self.grid.visit(pi.x, pi.y, r + self.drift, |j| {
+                let j = j as usize;
+                if j != i && self.air.get(j).copied().unwrap_or(false) {
+                    if let Some(pj) = self.pos.get(j) {
                         best = best.min(pi.distance(*pj));
                     }
                 }

@@ -107,9 +107,27 @@ pub fn heading_vector(h: f64) -> DVec3 {
     DVec3::new(libm::sin(h), libm::cos(h), 0.0)
 }
 
+/// `a.rem_euclid(2 pi)`, bit for bit, without the software `fmod` for the angles a step
+/// produces (within one turn of [0, 2 pi)): there the remainder is `a`, `a + 2 pi` or `a - 2 pi`,
+/// and `a - 2 pi` is exact for a in [2 pi, 4 pi) (Sterbenz), as `fmod` is.
+#[inline]
+pub fn rem_turn(a: f64) -> f64 {
+    const TAU: f64 = 2.0 * PI;
+    if (0.0..TAU).contains(&a) {
+        a
+    } else if a > -TAU && a < 0.0 {
+        // rem_euclid: fmod gives a itself, then adds 2 pi (-2 pi itself gives -0).
+        a + TAU
+    } else if (TAU..2.0 * TAU).contains(&a) {
+        a - TAU
+    } else {
+        a.rem_euclid(TAU)
+    }
+}
+
 /// Wraps an angle to [0, 2 pi).
 pub fn wrap_angle(a: f64) -> f64 {
-    let w = a.rem_euclid(2.0 * PI);
+    let w = rem_turn(a);
     if w >= 2.0 * PI {
         0.0
     } else {
@@ -254,6 +272,29 @@ mod tests {
         assert!((yaw_command(DVec3::new(1.0, 0.0, 0.0), 0.0) - PI / 2.0).abs() < 1e-15);
         assert!((yaw_command(DVec3::new(-1.0, 0.0, 0.0), 0.0) - 1.5 * PI).abs() < 1e-15);
         assert_eq!(yaw_command(DVec3::new(0.0, 0.0, 2.0), 0.7), 0.7);
+    }
+
+    #[test]
+    fn rem_turn_is_rem_euclid() {
+        let tau = 2.0 * PI;
+        let mut edges = vec![0.0, -0.0, tau, -tau, 2.0 * tau, -2.0 * tau, 1e-300, -1e-300, 7e5];
+        for e in [0.0, tau, -tau, 2.0 * tau] {
+            let mut up = e;
+            let mut down = e;
+            for _ in 0..4 {
+                up = f64::from_bits(f64::to_bits(up) + 1);
+                down = if down == 0.0 { -1e-320 } else { f64::from_bits(f64::to_bits(down) - 1) };
+                edges.extend([up, down, -up, -down]);
+            }
+        }
+        let mut s = 1u64;
+        for _ in 0..200_000 {
+            s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            edges.push(((s >> 11) as f64 / (1u64 << 53) as f64 - 0.5) * 8.0 * tau);
+        }
+        for a in edges {
+            assert_eq!(rem_turn(a).to_bits(), a.rem_euclid(tau).to_bits(), "{a:e}");
+        }
     }
 
     #[test]

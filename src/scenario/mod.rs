@@ -138,17 +138,19 @@ impl Scenario {
             }
             for (k, p) in d.route.iter().enumerate() {
                 for (c, v) in p.iter().enumerate() {
+                    // The field's name is built only for an error: 10,000 drones check fast.
+                    if v.is_finite() && v.abs() <= crate::step::MAX_COORDINATE_M {
+                        continue;
+                    }
                     let f = format!("drones[{i}].route[{k}][{c}]");
                     finite(&f, *v)?;
-                    if v.abs() > crate::step::MAX_COORDINATE_M {
-                        return Err(Error::field(
-                            &f,
-                            format!(
-                                "must be within +-{} m (got {v})",
-                                crate::step::MAX_COORDINATE_M
-                            ),
-                        ));
-                    }
+                    return Err(Error::field(
+                        &f,
+                        format!(
+                            "must be within +-{} m (got {v})",
+                            crate::step::MAX_COORDINATE_M
+                        ),
+                    ));
                 }
                 if p[2] < 0.0 {
                     return Err(Error::field(
@@ -168,10 +170,20 @@ impl Scenario {
     }
 }
 
-/// Resolves a scenario name: a built-in (case-insensitive) or `random` with `drones` and `seed`.
-pub fn by_name(name: &str, drones: Option<usize>, seed: u64) -> Result<Scenario> {
+/// Resolves a scenario name: a built-in (case-insensitive) or `random` with `drones`, `seed`
+/// and `area` (ArduSim's when `None`).
+pub fn by_name(
+    name: &str,
+    drones: Option<usize>,
+    area: Option<random::Area>,
+    seed: u64,
+) -> Result<Scenario> {
     if name.eq_ignore_ascii_case("random") {
-        return random::generate(drones.unwrap_or(random::DEFAULT_DRONES), seed);
+        return random::generate_in(
+            drones.unwrap_or(random::DEFAULT_DRONES),
+            seed,
+            area.unwrap_or(random::Area::Ardusim),
+        );
     }
     builtin(name).ok_or_else(|| {
         Error::field(
@@ -285,7 +297,7 @@ mod tests {
 
     #[test]
     fn unknown_name() {
-        let e = by_name("XX", None, 1).unwrap_err();
+        let e = by_name("XX", None, None, 1).unwrap_err();
         assert!(
             e.message().starts_with("scenario: unknown scenario \"XX\""),
             "{e}"

@@ -1,12 +1,20 @@
 //! Seeded random missions (thesis table 5.2, ArduSim magnetics' `randomPath`): each drone has a
 //! start and an end drawn uniformly in ArduSim's random area, starts at least 15 m apart, each
 //! end more than 200 m from its start, all at 40 m.
+//!
+//! [`Area::Auto`] (and [`Area::Density`]) keep a traffic density instead of the area: the starts
+//! spread over an area that grows with N, and each route is drawn as in ArduSim's area, so that
+//! N drones see what the 50 drones of table 5.2 see, whatever N.
 
 use super::kml::{project, FLIGHT_ALTITUDE_M};
 use super::{DroneSpec, Scenario, DEFAULT_TIME_LIMIT_S, MAX_DRONES, SCENARIO_FORMAT};
 use crate::error::{Error, Result};
 use crate::rng::{uniform, Purpose, Streams};
 use crate::spatial::Grid;
+use rand_chacha::ChaCha8Rng;
+use serde::{Deserialize, Serialize};
+use std::fmt;
+use ts_rs::TS;
 
 /// ArduSim magnetics' random area, degrees: (SW lat, SW lon, NE lat, NE lon).
 pub const AREA_DEG: (f64, f64, f64, f64) = (39.47, -0.34, 39.4825, -0.33087);
@@ -31,8 +39,92 @@ pub fn area_m() -> (f64, f64) {
     (x1 - x0, y1 - y0)
 }
 
-/// A random mission of `n` drones from `seed`, centred on the origin.
+/// The drones of table 5.2's largest case, whose traffic density [`Area::Auto`] keeps.
+pub const DENSITY_DRONES: usize = 50;
+/// The densest random mission, drones per km²: starts 15 m apart jam at about 3,000 per km², and
+/// this keeps the start placement quick.
+pub const MAX_DENSITY_PER_KM2: f64 = 1000.0;
+
+/// Where a random mission's drones start.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, TS)]
+#[serde(rename_all = "lowercase")]
+pub enum Area {
+    /// ArduSim's area as it is (784 m x 1390 m), grown only beyond [`AREA_DRONES`] drones: table
+    /// 5.2's set-up, where more drones means denser traffic. The default.
+    Ardusim,
+    /// Table 5.2's 50-drone density, about 45.9 drones per km², whatever N: the same as
+    /// `Density(50 / ArduSim's area)`.
+    Auto,
+    /// This many drones per km² (0 to [`MAX_DENSITY_PER_KM2`]), routes as in `Auto`.
+    Density(f64),
+}
+
+impl Area {
+    /// Parses `ardusim` or `auto` (any case), as `--area` and a request's `area` take them.
+    pub fn parse(text: &str) -> Result<Area> {
+        match text.to_ascii_lowercase().as_str() {
+            "ardusim" => Ok(Area::Ardusim),
+            "auto" => Ok(Area::Auto),
+            _ => Err(Error::field(
+                "area",
+                format!("must be \"ardusim\" or \"auto\" (got \"{text}\")"),
+            )),
+        }
+    }
+
+    /// A density in drones per km², checked.
+    pub fn density(per_km2: f64) -> Result<Area> {
+        if per_km2.is_finite() && per_km2 > 0.0 && per_km2 <= MAX_DENSITY_PER_KM2 {
+            Ok(Area::Density(per_km2))
+        } else {
+            Err(Error::field(
+                "density",
+                format!(
+                    "must be a number of drones per km² above 0 and at most {MAX_DENSITY_PER_KM2} (got {per_km2})"
+                ),
+            ))
+        }
+    }
+
+    /// The drones per m² this area keeps, or `None` for ArduSim's fixed area.
+    fn per_m2(self) -> Result<Option<f64>> {
+        match self {
+            Area::Ardusim => Ok(None),
+            Area::Auto => Ok(Some(auto_density_per_km2() / 1e6)),
+            Area::Density(d) => Area::density(d).map(|_| Some(d / 1e6)),
+        }
+    }
+}
+
+impl fmt::Display for Area {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Area::Ardusim => f.write_str("ardusim"),
+            Area::Auto => f.write_str("auto"),
+            Area::Density(d) => write!(f, "{d} drones/km²"),
+        }
+    }
+}
+
+/// Table 5.2's 50-drone density in ArduSim's area, drones per km² (about 45.9).
+pub fn auto_density_per_km2() -> f64 {
+    let (w, h) = area_m();
+    DENSITY_DRONES as f64 / (w * h) * 1e6
+}
+
+/// A random mission of `n` drones from `seed`, centred on the origin, in ArduSim's area.
 pub fn generate(n: usize, seed: u64) -> Result<Scenario> {
+    generate_in(n, seed, Area::Ardusim)
+}
+
+/// A random mission of `n` drones from `seed` in `area`, centred on the origin.
+///
+/// [`Area::Ardusim`] draws starts and ends uniformly in ArduSim's area. A density draws the
+/// starts uniformly in an area of N / density with ArduSim's aspect ratio, and each route's
+/// offset (end - start) as ArduSim's area would (two uniform points there more than 200 m
+/// apart), so route lengths and flight times keep table 5.2's distribution and only the number
+/// of drones grows. Ends may then lie a little outside the start area.
+pub fn generate_in(n: usize, seed: u64, area: Area) -> Result<Scenario> {
     if n == 0 {
         return Err(Error::field(
             "drones",
@@ -46,15 +138,27 @@ pub fn generate(n: usize, seed: u64) -> Result<Scenario> {
         ));
     }
     let (w0, h0) = area_m();
-    let grow = if n > AREA_DRONES {
-        (n as f64 / AREA_DRONES as f64).sqrt()
-    } else {
-        1.0
+    let density = area.per_m2()?;
+    let (w, h) = match density {
+        // N / density m², with ArduSim's aspect ratio.
+        Some(rho) => {
+            let a = n as f64 / rho;
+            ((a * w0 / h0).sqrt(), (a * h0 / w0).sqrt())
+        }
+        None => {
+            let grow = if n > AREA_DRONES {
+                (n as f64 / AREA_DRONES as f64).sqrt()
+            } else {
+                1.0
+            };
+            (w0 * grow, h0 * grow)
+        }
     };
-    let (w, h) = (w0 * grow, h0 * grow);
     let mut streams = Streams::new(seed, Purpose::Mission);
     let rng = streams.sequential();
-    let mut draw = || ((uniform(rng) - 0.5) * w, (uniform(rng) - 0.5) * h);
+    let draw_in = |rng: &mut ChaCha8Rng, w: f64, h: f64| {
+        ((uniform(rng) - 0.5) * w, (uniform(rng) - 0.5) * h)
+    };
     let mut starts: Vec<(f64, f64)> = Vec::with_capacity(n);
     let mut grid = Grid::default();
     let mut near = Vec::new();
@@ -72,7 +176,7 @@ pub fn generate(n: usize, seed: u64) -> Result<Scenario> {
         let indexed = i - i % 64;
         let mut start = None;
         for _ in 0..10_000 {
-            let (x, y) = draw();
+            let (x, y) = draw_in(rng, w, h);
             near.clear();
             grid.query(x, y, MIN_START_SPACING_M, &mut near);
             let close = |p: &(f64, f64)| {
@@ -96,11 +200,23 @@ pub fn generate(n: usize, seed: u64) -> Result<Scenario> {
             ));
         };
         starts.push((sx, sy));
-        let end = loop {
-            let (x, y) = draw();
-            if ((x - sx).powi(2) + (y - sy).powi(2)).sqrt() > MIN_FLIGHT_DISTANCE_M {
-                break (x, y);
-            }
+        let far = |(ax, ay): (f64, f64), (bx, by): (f64, f64)| {
+            ((bx - ax).powi(2) + (by - ay).powi(2)).sqrt() > MIN_FLIGHT_DISTANCE_M
+        };
+        let end = match density {
+            None => loop {
+                let e = draw_in(rng, w, h);
+                if far((sx, sy), e) {
+                    break e;
+                }
+            },
+            // The offset of a route drawn in ArduSim's area, moved to this start.
+            Some(_) => loop {
+                let (a, b) = (draw_in(rng, w0, h0), draw_in(rng, w0, h0));
+                if far(a, b) {
+                    break (sx + b.0 - a.0, sy + b.1 - a.1);
+                }
+            },
         };
         drones.push(DroneSpec {
             id: format!("uav{}", i + 1),
@@ -116,9 +232,15 @@ pub fn generate(n: usize, seed: u64) -> Result<Scenario> {
     let s = Scenario {
         format: SCENARIO_FORMAT.into(),
         name: format!("random-{n}"),
-        description: format!(
-            "{n} drones with random routes in a {w:.0} m x {h:.0} m area, seed {seed}."
-        ),
+        description: match density {
+            None => format!(
+                "{n} drones with random routes in a {w:.0} m x {h:.0} m area, seed {seed}."
+            ),
+            Some(rho) => format!(
+                "{n} drones at {:.1} per km², starting in a {w:.0} m x {h:.0} m area, with routes as in ArduSim's area, seed {seed}.",
+                rho * 1e6
+            ),
+        },
         drones,
         time_limit_s: DEFAULT_TIME_LIMIT_S,
     };
@@ -160,5 +282,52 @@ mod tests {
     fn bounds() {
         assert!(generate(0, 1).is_err());
         assert!(generate(10_001, 1).is_err());
+        assert!(generate_in(10, 1, Area::Density(0.0)).is_err());
+        assert_eq!(
+            Area::parse("dense").unwrap_err().message(),
+            "area: must be \"ardusim\" or \"auto\" (got \"dense\")"
+        );
+        assert!(Area::density(f64::NAN).unwrap_err().message().starts_with("density: "));
+        assert_eq!(Area::parse("AUTO").unwrap(), Area::Auto);
+    }
+
+    /// Starts per km² over the start area, and the mean route length.
+    fn density_and_route(s: &Scenario) -> (f64, f64) {
+        let (mut x0, mut y0, mut x1, mut y1) = (f64::MAX, f64::MAX, f64::MIN, f64::MIN);
+        let mut len = 0.0;
+        for d in &s.drones {
+            let (p, q) = (d.route[0], d.route[1]);
+            (x0, y0, x1, y1) = (x0.min(p[0]), y0.min(p[1]), x1.max(p[0]), y1.max(p[1]));
+            len += ((q[0] - p[0]).powi(2) + (q[1] - p[1]).powi(2)).sqrt();
+        }
+        let n = s.drones.len() as f64;
+        (n / ((x1 - x0) * (y1 - y0)) * 1e6, len / n)
+    }
+
+    #[test]
+    fn auto_keeps_the_50_drone_density_and_route_lengths() {
+        let want = auto_density_per_km2();
+        assert!((want - 45.9).abs() < 0.1, "{want}");
+        let (_, ardusim_route) = density_and_route(&generate(2000, 4).unwrap());
+        for n in [500, 4000] {
+            let s = generate_in(n, 4, Area::Auto).unwrap();
+            let (rho, route) = density_and_route(&s);
+            // The starts' bounding box is a little smaller than the area: a few per cent.
+            assert!((rho / want - 1.0).abs() < 0.08, "{n}: {rho} per km²");
+            // Routes as in ArduSim's area (about 640 m on average there), at any N.
+            assert!((route / ardusim_route - 1.0).abs() < 0.05, "{n}: {route} m");
+            for (i, a) in s.drones.iter().enumerate().step_by(37) {
+                for b in &s.drones[..i] {
+                    let (p, q) = (a.route[0], b.route[0]);
+                    assert!(((p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2)).sqrt() >= 15.0);
+                }
+            }
+        }
+        // Ten times the density: ten times the drones per km².
+        let s = generate_in(1000, 4, Area::Density(459.0)).unwrap();
+        let (rho, _) = density_and_route(&s);
+        assert!((rho / 459.0 - 1.0).abs() < 0.08, "{rho}");
+        // ArduSim's area stays the default, drawn as before.
+        assert_eq!(generate_in(50, 4, Area::Ardusim).unwrap(), generate(50, 4).unwrap());
     }
 }

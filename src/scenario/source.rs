@@ -2,6 +2,7 @@
 //! seed, a scenario object, or a file's text. One function serves the command line, `dffp.run`
 //! and the live page, so the three give the same scenario and the same messages.
 
+use super::random::Area;
 use super::{builtin, kml, Scenario};
 use crate::error::{Error, Result};
 use serde::de::{self, Deserializer, MapAccess, Visitor};
@@ -69,18 +70,26 @@ pub fn parse_seed(text: &str) -> Result<u64> {
     }
 }
 
-/// The scenario `source` stands for. `drones` applies only to `random`; `seed` draws a random
-/// mission (and is otherwise the run's, not the scenario's). Inline scenarios are checked.
-pub fn resolve(source: &ScenarioSource, drones: Option<usize>, seed: u64) -> Result<Scenario> {
+/// The scenario `source` stands for. `drones` and `area` apply only to `random`; `seed` draws a
+/// random mission (and is otherwise the run's, not the scenario's). Inline scenarios are checked.
+pub fn resolve(
+    source: &ScenarioSource,
+    drones: Option<usize>,
+    area: Option<Area>,
+    seed: u64,
+) -> Result<Scenario> {
     match source {
         ScenarioSource::Name(n) => {
-            if drones.is_some() && !n.eq_ignore_ascii_case("random") {
-                return Err(Error::field(
-                    "drones",
-                    "only applies to the scenario \"random\"",
-                ));
+            if !n.eq_ignore_ascii_case("random") {
+                let only = |f: &str| Err(Error::field(f, "only applies to the scenario \"random\""));
+                if drones.is_some() {
+                    return only("drones");
+                }
+                if let Some(a) = area {
+                    return only(if matches!(a, Area::Density(_)) { "density" } else { "area" });
+                }
             }
-            super::by_name(n, drones, seed)
+            super::by_name(n, drones, area, seed)
         }
         ScenarioSource::Inline(s) => {
             s.validate().map_err(|e| e.context("scenario"))?;
@@ -160,15 +169,22 @@ mod tests {
 
     #[test]
     fn names_and_files() {
-        let s = resolve(&ScenarioSource::Name("ho".into()), None, 5).unwrap();
+        let s = resolve(&ScenarioSource::Name("ho".into()), None, None, 5).unwrap();
         assert_eq!(s.name, "HO");
-        let e = resolve(&ScenarioSource::Name("HO".into()), Some(3), 5).unwrap_err();
+        let e = resolve(&ScenarioSource::Name("HO".into()), Some(3), None, 5).unwrap_err();
         assert_eq!(
             e.message(),
             "drones: only applies to the scenario \"random\""
         );
-        let r = resolve(&ScenarioSource::Name("random".into()), Some(7), 2).unwrap();
+        let e = resolve(&ScenarioSource::Name("HO".into()), None, Some(Area::Auto), 5);
+        assert_eq!(
+            e.unwrap_err().message(),
+            "area: only applies to the scenario \"random\""
+        );
+        let r = resolve(&ScenarioSource::Name("random".into()), Some(7), None, 2).unwrap();
         assert_eq!(r.drones.len(), 7);
+        let a = resolve(&ScenarioSource::Name("random".into()), Some(7), Some(Area::Auto), 2);
+        assert!(a.unwrap().description.contains("45.9 per km²"));
         let k = from_file("/x/headon.kml", include_str!("ardusim/headon.kml")).unwrap();
         assert_eq!(k.name, "HO");
         let j = from_file(

@@ -189,7 +189,7 @@ impl World {
         if !self.deciding.is_empty() && self.protocol != Protocol::None {
             let cell = self.protocol.cutoff(&self.params).max(10.0);
             self.beacons
-                .rebuild(&self.channel, self.drones.len(), t, cell);
+                .update(&self.channel, self.drones.len(), t, cell);
         }
         for k in 0..self.deciding.len() {
             if let Some(&i) = self.deciding.get(k) {
@@ -231,7 +231,7 @@ impl World {
                 i,
                 own.pos,
                 reach,
-                &mut self.channel,
+                &self.channel,
                 self.tick,
                 &mut self.obstacles,
             );
