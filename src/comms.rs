@@ -6,7 +6,7 @@
 //! of (sender, receiver, beacon number). That keeps 1000 drones at O(N) memory.
 
 use crate::params::Params;
-use crate::rng::{gaussian_pair, uniform, Purpose, Streams};
+use crate::rng::{gaussian, gaussian_pair, uniform, Purpose, Streams};
 use glam::DVec3;
 use std::collections::VecDeque;
 
@@ -66,24 +66,28 @@ impl Channel {
         self.loss > 0.0
     }
 
-    /// Broadcasts `sender`'s state at `tick`, adding Gaussian noise to each coordinate.
-    pub fn send(&mut self, sender: usize, tick: u64, pos: DVec3, heading: f64, landed: bool) {
-        let Some(next) = self.next_seq.get_mut(sender) else {
-            return;
-        };
+    /// Broadcasts `sender`'s state at `tick`, adding Gaussian noise to each coordinate; returns
+    /// the beaconed position (`None` for a sender that does not exist).
+    pub fn send(
+        &mut self,
+        sender: usize,
+        tick: u64,
+        pos: DVec3,
+        heading: f64,
+        landed: bool,
+    ) -> Option<DVec3> {
+        let next = self.next_seq.get_mut(sender)?;
         let seq = *next;
         *next += 1;
         let pos = if self.sigma > 0.0 {
             let mut rng = self.noise.at(sender as u64, seq);
             let (a, b) = gaussian_pair(&mut rng);
-            let (c, _) = gaussian_pair(&mut rng);
+            let c = gaussian(&mut rng);
             pos + DVec3::new(a, b, c) * self.sigma
         } else {
             pos
         };
-        let Some(h) = self.histories.get_mut(sender) else {
-            return;
-        };
+        let h = self.histories.get_mut(sender)?;
         h.push_back(Beacon {
             seq,
             sent_tick: tick,
@@ -100,6 +104,7 @@ impl Channel {
                 break;
             }
         }
+        Some(pos)
     }
 
     /// The beacons `sender` has sent that some receiver may still use, oldest first.
@@ -138,6 +143,14 @@ impl Channel {
             }
         }
         None
+    }
+
+    /// The beacons of `sender` sent but not yet arrived at `tick` (with latency), newest first.
+    pub fn in_flight(&self, sender: usize, tick: u64) -> impl Iterator<Item = &Beacon> {
+        self.history(sender)
+            .iter()
+            .rev()
+            .take_while(move |b| self.usable(b, tick) == Some(false))
     }
 
     /// How far any beacon `receiver` might be holding from `sender` lies from the newest delivered

@@ -144,13 +144,28 @@ mod tests {
     fn area_auto_and_density() {
         let r = parse_request(r#"{"scenario": "random", "drones": 60, "area": "auto"}"#).unwrap();
         let s = r.resolve().unwrap().scenario;
-        assert_eq!(s, crate::scenario::random::generate_in(60, 5, Area::Auto).unwrap());
+        assert_eq!(
+            s,
+            crate::scenario::random::generate_in(60, 5, Area::Auto).unwrap()
+        );
         let r = parse_request(r#"{"scenario": "random", "area": {"density": 200}}"#).unwrap();
-        assert!(r.resolve().unwrap().scenario.description.contains("200.0 per km²"));
+        assert!(r
+            .resolve()
+            .unwrap()
+            .scenario
+            .description
+            .contains("200.0 per km²"));
         let r = parse_request(r#"{"scenario": "random", "area": {"density": -2}}"#).unwrap();
-        assert!(r.resolve().unwrap_err().message().starts_with("density: must be"));
+        assert!(r
+            .resolve()
+            .unwrap_err()
+            .message()
+            .starts_with("density: must be"));
         let e = parse_request(r#"{"scenario": "random", "area": "big"}"#).unwrap_err();
-        assert!(e.message().starts_with("run: area: unknown variant `big`"), "{e}");
+        assert!(
+            e.message().starts_with("run: area: unknown variant `big`"),
+            "{e}"
+        );
     }
 
     #[test]

@@ -159,6 +159,13 @@ pub fn uniform(rng: &mut impl Words) -> f64 {
     (rng.next_word() >> 11) as f64 * (1.0 / (1u64 << 53) as f64)
 }
 
+/// One standard normal number: the first of [`gaussian_pair`]'s, without the sine.
+pub fn gaussian(rng: &mut impl Words) -> f64 {
+    let u1 = 1.0 - uniform(rng);
+    let u2 = uniform(rng);
+    (-2.0 * libm::log(u1)).sqrt() * libm::cos(2.0 * std::f64::consts::PI * u2)
+}
+
 /// Two independent standard normal numbers (Box-Muller).
 pub fn gaussian_pair(rng: &mut impl Words) -> (f64, f64) {
     // 1 - u lies in (0, 1], so the logarithm is finite.
@@ -189,18 +196,39 @@ mod tests {
     fn one_block_draws_are_rand_chachas() {
         // The keyed slot gives exactly what rand_chacha's generator gives at that word, for
         // every purpose, streams that use both halves of the nonce, and reads past one block.
-        for (seed, purpose) in [(5, Purpose::Noise), (0, Purpose::Loss), (u64::MAX, Purpose::Mission)] {
+        for (seed, purpose) in [
+            (5, Purpose::Noise),
+            (0, Purpose::Loss),
+            (u64::MAX, Purpose::Mission),
+        ] {
             let s = Streams::new(seed, purpose);
             let key = seed ^ (purpose as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15);
             let mut reference = ChaCha8Rng::seed_from_u64(key);
-            for (stream, counter) in [(0, 0), (3, 17), (7 << 32 | 9, 123_456), (u64::MAX, u64::MAX / 16)] {
+            for (stream, counter) in [
+                (0, 0),
+                (3, 17),
+                (7 << 32 | 9, 123_456),
+                (u64::MAX, u64::MAX / 16),
+            ] {
                 reference.set_stream(stream);
                 reference.set_word_pos(u128::from(counter) * 16);
                 let mut slot = s.at(stream, counter);
                 for k in 0..20 {
-                    assert_eq!(slot.next_word(), reference.next_u64(), "{stream} {counter} word {k}");
+                    assert_eq!(
+                        slot.next_word(),
+                        reference.next_u64(),
+                        "{stream} {counter} word {k}"
+                    );
                 }
             }
+        }
+    }
+
+    #[test]
+    fn one_gaussian_is_the_first_of_a_pair() {
+        let s = Streams::new(2, Purpose::Noise);
+        for k in 0..1000 {
+            assert_eq!(gaussian(&mut s.at(1, k)), gaussian_pair(&mut s.at(1, k)).0);
         }
     }
 

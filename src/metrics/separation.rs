@@ -90,7 +90,11 @@ impl Separation {
                 // Landed drones are skipped where measured: only airborne ones count.
                 if a {
                     let (dx, dy) = (p.x - b.x, p.y - b.y);
-                    drift2 = drift2.max(if was { dx * dx + dy * dy } else { f64::INFINITY });
+                    drift2 = drift2.max(if was {
+                        dx * dx + dy * dy
+                    } else {
+                        f64::INFINITY
+                    });
                 }
             }
             self.drift = drift2.sqrt();
@@ -149,9 +153,14 @@ impl Separation {
             if self.air.get(i).copied().unwrap_or(false) && self.points.len() >= 2 {
                 let r = self.radius(i, best) + SKIN_M;
                 let (cand, pos) = (&mut self.cand, &self.pos);
-                if let Some(p) = pos.get(i) {
+                if let Some(&p) = pos.get(i) {
+                    // Only those horizontally within r (and a millimetre for round-off): a drone
+                    // within the radius later was.
+                    let keep = (r + 1e-3) * (r + 1e-3);
                     self.grid.visit(p.x, p.y, r, |j| {
-                        if j as usize != i {
+                        let Some(q) = pos.get(j as usize) else { return };
+                        let (dx, dy) = (q.x - p.x, q.y - p.y);
+                        if j as usize != i && dx * dx + dy * dy <= keep {
                             cand.push(j);
                         }
                     });

@@ -277,19 +277,35 @@ mod tests {
     #[test]
     fn rem_turn_is_rem_euclid() {
         let tau = 2.0 * PI;
-        let mut edges = vec![0.0, -0.0, tau, -tau, 2.0 * tau, -2.0 * tau, 1e-300, -1e-300, 7e5];
+        let mut edges = vec![
+            0.0,
+            -0.0,
+            tau,
+            -tau,
+            2.0 * tau,
+            -2.0 * tau,
+            1e-300,
+            -1e-300,
+            7e5,
+        ];
         for e in [0.0, tau, -tau, 2.0 * tau] {
             let mut up = e;
             let mut down = e;
             for _ in 0..4 {
                 up = f64::from_bits(f64::to_bits(up) + 1);
-                down = if down == 0.0 { -1e-320 } else { f64::from_bits(f64::to_bits(down) - 1) };
+                down = if down == 0.0 {
+                    -1e-320
+                } else {
+                    f64::from_bits(f64::to_bits(down) - 1)
+                };
                 edges.extend([up, down, -up, -down]);
             }
         }
         let mut s = 1u64;
         for _ in 0..200_000 {
-            s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            s = s
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
             edges.push(((s >> 11) as f64 / (1u64 << 53) as f64 - 0.5) * 8.0 * tau);
         }
         for a in edges {

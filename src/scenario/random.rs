@@ -156,9 +156,8 @@ pub fn generate_in(n: usize, seed: u64, area: Area) -> Result<Scenario> {
     };
     let mut streams = Streams::new(seed, Purpose::Mission);
     let rng = streams.sequential();
-    let draw_in = |rng: &mut ChaCha8Rng, w: f64, h: f64| {
-        ((uniform(rng) - 0.5) * w, (uniform(rng) - 0.5) * h)
-    };
+    let draw_in =
+        |rng: &mut ChaCha8Rng, w: f64, h: f64| ((uniform(rng) - 0.5) * w, (uniform(rng) - 0.5) * h);
     let mut starts: Vec<(f64, f64)> = Vec::with_capacity(n);
     let mut grid = Grid::default();
     let mut near = Vec::new();
@@ -287,7 +286,10 @@ mod tests {
             Area::parse("dense").unwrap_err().message(),
             "area: must be \"ardusim\" or \"auto\" (got \"dense\")"
         );
-        assert!(Area::density(f64::NAN).unwrap_err().message().starts_with("density: "));
+        assert!(Area::density(f64::NAN)
+            .unwrap_err()
+            .message()
+            .starts_with("density: "));
         assert_eq!(Area::parse("AUTO").unwrap(), Area::Auto);
     }
 
@@ -328,6 +330,9 @@ mod tests {
         let (rho, _) = density_and_route(&s);
         assert!((rho / 459.0 - 1.0).abs() < 0.08, "{rho}");
         // ArduSim's area stays the default, drawn as before.
-        assert_eq!(generate_in(50, 4, Area::Ardusim).unwrap(), generate(50, 4).unwrap());
+        assert_eq!(
+            generate_in(50, 4, Area::Ardusim).unwrap(),
+            generate(50, 4).unwrap()
+        );
     }
 }

@@ -81,12 +81,17 @@ pub fn resolve(
     match source {
         ScenarioSource::Name(n) => {
             if !n.eq_ignore_ascii_case("random") {
-                let only = |f: &str| Err(Error::field(f, "only applies to the scenario \"random\""));
+                let only =
+                    |f: &str| Err(Error::field(f, "only applies to the scenario \"random\""));
                 if drones.is_some() {
                     return only("drones");
                 }
                 if let Some(a) = area {
-                    return only(if matches!(a, Area::Density(_)) { "density" } else { "area" });
+                    return only(if matches!(a, Area::Density(_)) {
+                        "density"
+                    } else {
+                        "area"
+                    });
                 }
             }
             super::by_name(n, drones, area, seed)
@@ -176,14 +181,24 @@ mod tests {
             e.message(),
             "drones: only applies to the scenario \"random\""
         );
-        let e = resolve(&ScenarioSource::Name("HO".into()), None, Some(Area::Auto), 5);
+        let e = resolve(
+            &ScenarioSource::Name("HO".into()),
+            None,
+            Some(Area::Auto),
+            5,
+        );
         assert_eq!(
             e.unwrap_err().message(),
             "area: only applies to the scenario \"random\""
         );
         let r = resolve(&ScenarioSource::Name("random".into()), Some(7), None, 2).unwrap();
         assert_eq!(r.drones.len(), 7);
-        let a = resolve(&ScenarioSource::Name("random".into()), Some(7), Some(Area::Auto), 2);
+        let a = resolve(
+            &ScenarioSource::Name("random".into()),
+            Some(7),
+            Some(Area::Auto),
+            2,
+        );
         assert!(a.unwrap().description.contains("45.9 per km²"));
         let k = from_file("/x/headon.kml", include_str!("ardusim/headon.kml")).unwrap();
         assert_eq!(k.name, "HO");

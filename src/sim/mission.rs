@@ -198,17 +198,40 @@ impl Drone {
             self.status = Status::Landed;
         }
     }
-
-    /// Whether the drone is due to act at `tick` in a cycle of `period` ticks with this phase.
-    pub(crate) fn due(phase: u64, tick: u64, period: u64) -> bool {
-        tick % period == phase
-    }
 }
 
 /// Drone `i` of `n` acts at this offset within a period of `ticks`, so that the drones'
 /// control steps and beacons are spread over the period instead of all falling on one tick.
 pub(crate) fn phase(i: usize, n: usize, ticks: u64) -> u64 {
     (i as u64 * ticks) / (n.max(1) as u64)
+}
+
+/// Who acts at which tick of a period: the drones of each phase, in drone order, so that a step
+/// visits the tenth of the drones that beacon (or decide) instead of checking all of them.
+#[derive(Debug, Clone, Default)]
+pub(crate) struct Schedule {
+    by_phase: Vec<Vec<u32>>,
+}
+
+impl Schedule {
+    /// The schedule of drones with these `phases` (one per drone) in a period of `ticks`.
+    pub(crate) fn new(phases: impl Iterator<Item = u64>, ticks: u64) -> Schedule {
+        let mut by_phase = vec![Vec::new(); ticks.max(1) as usize];
+        for (i, p) in phases.enumerate() {
+            if let Some(list) = by_phase.get_mut(p as usize) {
+                list.push(i as u32);
+            }
+        }
+        Schedule { by_phase }
+    }
+
+    /// The drones due at `tick`, in drone order: those whose phase is `tick` mod the period.
+    pub(crate) fn due(&self, tick: u64) -> &[u32] {
+        let n = self.by_phase.len().max(1) as u64;
+        self.by_phase
+            .get((tick % n) as usize)
+            .map_or(&[], Vec::as_slice)
+    }
 }
 
 #[cfg(test)]
@@ -269,5 +292,23 @@ mod tests {
             [0, 2, 5, 7]
         );
         assert_eq!(phase(0, 0, 10), 0);
+    }
+
+    #[test]
+    fn the_schedule_is_the_phase_test() {
+        for (n, ticks) in [(1, 10), (4, 10), (37, 10), (5, 1), (1000, 7)] {
+            let s = Schedule::new((0..n).map(|i| phase(i, n, ticks)), ticks);
+            for t in 0..3 * ticks {
+                let want: Vec<u32> = (0..n)
+                    .filter(|&i| t % ticks == phase(i, n, ticks))
+                    .map(|i| i as u32)
+                    .collect();
+                assert_eq!(
+                    s.due(t),
+                    want.as_slice(),
+                    "{n} drones, period {ticks}, tick {t}"
+                );
+            }
+        }
     }
 }

@@ -21,7 +21,7 @@ use crate::metrics::Separation;
 use crate::params::Params;
 use crate::protocol::{control_step, Obstacle, Ownship, Protocol};
 use crate::scenario::Scenario;
-use mission::phase;
+use mission::{phase, Schedule};
 use neighbours::BeaconIndex;
 
 pub use mission::{Drone, Status};
@@ -39,6 +39,9 @@ pub struct World {
     channel: Channel,
     separation: Separation,
     beacons: BeaconIndex,
+    /// Who beacons and who decides at each tick of their periods.
+    beacon_due: Schedule,
+    control_due: Schedule,
     /// Reused by every control step, so that stepping allocates nothing.
     obstacles: Vec<Obstacle>,
     deciding: Vec<usize>,
@@ -71,9 +74,12 @@ impl World {
             channel: Channel::new(n, params, seed),
             separation: Separation::new(n, params.metrics.collision_distance_m),
             beacons: BeaconIndex::default(),
+            beacon_due: Schedule::default(),
+            control_due: Schedule::default(),
             obstacles: Vec::new(),
             deciding: Vec::new(),
         };
+        w.schedule();
         w.observe();
         Ok(w)
     }
@@ -139,8 +145,10 @@ impl World {
             d.control_phase = phase(i, n, ct);
             d.beacon_phase = phase(i, n, bt);
         }
-        self.channel.set_params(params);
         self.params = params.clone();
+        self.schedule();
+        self.channel.set_params(params);
+        self.beacons.invalidate();
         Ok(())
     }
 
@@ -167,25 +175,39 @@ impl World {
         }
     }
 
+    /// Sorts the drones by the ticks of their beacon and control periods they act at.
+    fn schedule(&mut self) {
+        let (ct, bt) = (self.params.control_ticks(), self.params.beacon_ticks());
+        self.beacon_due = Schedule::new(self.drones.iter().map(|d| d.beacon_phase), bt);
+        self.control_due = Schedule::new(self.drones.iter().map(|d| d.control_phase), ct);
+    }
+
     /// One physics step.
     pub fn step(&mut self) {
         let t = self.tick;
-        let (ct, bt) = (self.params.control_ticks(), self.params.beacon_ticks());
-        for (i, d) in self.drones.iter().enumerate() {
-            if Drone::due(d.beacon_phase, t, bt) {
-                let landed = d.status == Status::Landed;
-                self.channel
-                    .send(i, t, d.craft.pos, d.craft.heading, landed);
+        for &i in self.beacon_due.due(t) {
+            let i = i as usize;
+            let Some(d) = self.drones.get(i) else {
+                continue;
+            };
+            let landed = d.status == Status::Landed;
+            if let Some(p) = self
+                .channel
+                .send(i, t, d.craft.pos, d.craft.heading, landed)
+            {
+                self.beacons.sent(i, p);
             }
         }
         self.deciding.clear();
-        self.deciding.extend(
-            self.drones
-                .iter()
-                .enumerate()
-                .filter(|(_, d)| Drone::due(d.control_phase, t, ct) && d.held.is_none())
-                .map(|(i, _)| i),
-        );
+        for &i in self.control_due.due(t) {
+            if self
+                .drones
+                .get(i as usize)
+                .is_some_and(|d| d.held.is_none())
+            {
+                self.deciding.push(i as usize);
+            }
+        }
         if !self.deciding.is_empty() && self.protocol != Protocol::None {
             let cell = self.protocol.cutoff(&self.params).max(10.0);
             self.beacons

@@ -2,18 +2,25 @@
 //! so that a drone gathers only the senders near enough to push it instead of all N.
 //!
 //! Without packet loss every receiver hears each sender's newest delivered beacon, so the grid
-//! need not follow every beacon: it is rebuilt once some sender's newest beacon lies more than
-//! [`REBUILD_SLACK_M`] from where it was indexed, and queries widen by that slack meanwhile,
-//! which keeps them exact. With loss it is rebuilt at every step, as receivers differ.
+//! need not follow every beacon: each beacon sent since the grid was built (and each one in
+//! flight then) widens the queries by its distance from where its sender is indexed, and the
+//! grid is rebuilt once that slack passes [`REBUILD_SLACK_M`]. Queries stay exact supersets.
+//! With loss receivers differ, and the grid is rebuilt at every step.
 
 use crate::comms::Channel;
 use crate::protocol::Obstacle;
 use crate::spatial::Grid;
 use glam::DVec3;
 
-/// How far a sender's newest beacon may drift from where it is indexed before the grid is
-/// rebuilt, m: about a second of flight at 10 m/s; queries widen by up to this much meanwhile.
+/// How far a beacon may lie from where its sender is indexed before the grid is rebuilt, m:
+/// about a second of flight at 10 m/s; queries widen by up to this much meanwhile.
 pub(crate) const REBUILD_SLACK_M: f64 = 10.0;
+
+/// The horizontal distance from `p` to (x, y), m, a millimetre long so that round-off never
+/// makes the slack short.
+fn horizontal(p: DVec3, x: f64, y: f64) -> f64 {
+    ((p.x - x).powi(2) + (p.y - y).powi(2)).sqrt() + 1e-3
+}
 
 /// The spatial index over the newest delivered beacons.
 #[derive(Debug, Clone, Default)]
@@ -24,50 +31,64 @@ pub(crate) struct BeaconIndex {
     points: Vec<(u32, f64, f64)>,
     /// Where each sender's beacon is indexed (None: it had none delivered then).
     indexed: Vec<Option<(f64, f64)>>,
-    /// The cell size of the last build, m (0 before the first).
+    /// The cell size of the last build, m (0 before the first, or after [`Self::invalidate`]).
     cell: f64,
+    /// A sender not in the grid has sent (or had a beacon in flight): rebuild before the next query.
+    unindexed: bool,
     near: Vec<u32>,
 }
 
 impl BeaconIndex {
-    /// Brings the index up to date with the newest delivered beacon of each of the `n` senders
-    /// at `tick`, in cells of about `cell` metres (the protocol's cut-off, so that a query spans
-    /// a few cells): rebuilt as the module says, else only the slack grows.
+    /// Notes that `sender` has just beaconed `pos`.
+    pub(crate) fn sent(&mut self, sender: usize, pos: DVec3) {
+        match self.indexed.get(sender) {
+            Some(Some((x, y))) => self.slack = self.slack.max(horizontal(pos, *x, *y)),
+            _ => self.unindexed = true,
+        }
+    }
+
+    /// Forgets the grid (the channel's latency or timeout changed): rebuilt at the next update.
+    pub(crate) fn invalidate(&mut self) {
+        self.cell = 0.0;
+    }
+
+    /// Brings the index up to date for the `n` senders at `tick`, in cells of about `cell`
+    /// metres (the protocol's cut-off, so that a query spans a few cells), rebuilding it when
+    /// the module says.
     pub(crate) fn update(&mut self, channel: &Channel, n: usize, tick: u64, cell: f64) {
-        if channel.lossy() || cell != self.cell || n != self.indexed.len() {
-            return self.rebuild(channel, n, tick, cell);
-        }
-        let mut slack2: f64 = 0.0;
-        for (j, at) in self.indexed.iter().enumerate() {
-            match (channel.newest_delivered(j, tick), at) {
-                (Some(b), Some((x, y))) => {
-                    let (dx, dy) = (b.pos.x - x, b.pos.y - y);
-                    slack2 = slack2.max(dx * dx + dy * dy);
-                }
-                // A sender heard for the first time is not in the grid yet.
-                (Some(_), None) => return self.rebuild(channel, n, tick, cell),
-                // Nobody hears it now: a stale cell entry finds nothing.
-                (None, _) => {}
-            }
-        }
-        self.slack = slack2.sqrt();
-        if self.slack > REBUILD_SLACK_M {
+        if channel.lossy()
+            || cell != self.cell
+            || n != self.indexed.len()
+            || self.unindexed
+            || self.slack > REBUILD_SLACK_M
+        {
             self.rebuild(channel, n, tick, cell);
         }
     }
 
-    /// Indexes the newest delivered beacon of each of the `n` senders at `tick`.
+    /// Indexes the newest delivered beacon of each of the `n` senders at `tick`; the slack
+    /// starts at how far any beacon a receiver may hold (with loss) or may yet hear (in flight)
+    /// lies from the indexed one.
     fn rebuild(&mut self, channel: &Channel, n: usize, tick: u64, cell: f64) {
         self.points.clear();
         self.indexed.clear();
+        self.unindexed = false;
         let mut slack: f64 = 0.0;
         for j in 0..n {
-            let b = channel.newest_delivered(j, tick);
-            if let Some(b) = b {
-                self.points.push((j as u32, b.pos.x, b.pos.y));
+            let at = channel
+                .newest_delivered(j, tick)
+                .map(|b| (b.pos.x, b.pos.y));
+            for b in channel.in_flight(j, tick) {
+                match at {
+                    Some((x, y)) => slack = slack.max(horizontal(b.pos, x, y)),
+                    None => self.unindexed = true,
+                }
+            }
+            if let Some((x, y)) = at {
+                self.points.push((j as u32, x, y));
                 slack = slack.max(channel.spread(j, tick));
             }
-            self.indexed.push(b.map(|b| (b.pos.x, b.pos.y)));
+            self.indexed.push(at);
         }
         self.slack = slack;
         self.cell = cell;
