@@ -29,6 +29,9 @@ pub struct Beacon {
 #[derive(Debug, Clone)]
 pub struct Channel {
     histories: Vec<VecDeque<Beacon>>,
+    /// Each sender's newest beacon, side by side: without latency it is the newest delivered,
+    /// read here without touching the sender's history (one cache line, not two).
+    last: Vec<Option<Beacon>>,
     next_seq: Vec<u64>,
     noise: Streams,
     loss_streams: Streams,
@@ -43,6 +46,7 @@ impl Channel {
     pub fn new(n: usize, p: &Params, seed: u64) -> Self {
         Channel {
             histories: vec![VecDeque::new(); n],
+            last: vec![None; n],
             next_seq: vec![0; n],
             noise: Streams::new(seed, Purpose::Noise),
             loss_streams: Streams::new(seed, Purpose::Loss),
@@ -55,6 +59,13 @@ impl Channel {
 
     /// Takes new loss, noise, latency and timeout settings; beacons already sent stay as they are.
     pub fn set_params(&mut self, p: &Params) {
+        // What the old settings had dropped by each sender's last beacon goes first, so that a
+        // longer timeout does not bring it back.
+        for h in &mut self.histories {
+            if let Some(t) = h.back().map(|b| b.sent_tick) {
+                drop_used(h, t, self.latency_ticks, self.timeout_ticks);
+            }
+        }
         self.loss = p.comms.loss;
         self.sigma = p.comms.noise_sigma_m;
         self.latency_ticks = p.latency_ticks();
@@ -88,21 +99,22 @@ impl Channel {
             pos
         };
         let h = self.histories.get_mut(sender)?;
-        h.push_back(Beacon {
+        let b = Beacon {
             seq,
             sent_tick: tick,
             pos,
             heading,
             landed,
-        });
-        // Drop what no receiver can use any more.
-        while let Some(front) = h.front() {
-            let arrival = front.sent_tick + self.latency_ticks;
-            if h.len() > 1 && arrival <= tick && tick - arrival > self.timeout_ticks {
-                h.pop_front();
-            } else {
-                break;
-            }
+        };
+        h.push_back(b);
+        if let Some(last) = self.last.get_mut(sender) {
+            *last = Some(b);
+        }
+        // Drop what no receiver can use any more, every few beacons: reading the oldest beacon
+        // at every send costs a cache miss, and until dropped a used-up beacon is never reached
+        // (every lookup stops at the first timed-out one, newest first).
+        if seq % DROP_EVERY == 0 {
+            drop_used(h, tick, self.latency_ticks, self.timeout_ticks);
         }
         Some(pos)
     }
@@ -115,6 +127,23 @@ impl Channel {
 
     fn usable(&self, b: &Beacon, tick: u64) -> Option<bool> {
         usable(b, tick, self.latency_ticks, self.timeout_ticks)
+    }
+}
+
+/// A sender's used-up beacons are dropped every this many of its beacons: at most this many
+/// extra are kept, 450 bytes a drone.
+const DROP_EVERY: u64 = 8;
+
+/// Drops the oldest beacons of a history that no receiver can use at `tick` (arrived and timed
+/// out), keeping at least the newest.
+fn drop_used(h: &mut VecDeque<Beacon>, tick: u64, latency_ticks: u64, timeout_ticks: u64) {
+    while let Some(front) = h.front() {
+        let arrival = front.sent_tick + latency_ticks;
+        if h.len() > 1 && arrival <= tick && tick - arrival > timeout_ticks {
+            h.pop_front();
+        } else {
+            break;
+        }
     }
 }
 
@@ -135,6 +164,11 @@ impl Channel {
     /// The newest beacon of `sender` that has arrived anywhere by `tick` and is not timed out;
     /// what every receiver hears when nothing is lost.
     pub fn newest_delivered(&self, sender: usize, tick: u64) -> Option<&Beacon> {
+        if self.latency_ticks == 0 {
+            // Every beacon arrives at once: the newest sent, unless it (and so all) timed out.
+            let b = self.last.get(sender)?.as_ref()?;
+            return (self.usable(b, tick) == Some(true)).then_some(b);
+        }
         for b in self.history(sender).iter().rev() {
             match self.usable(b, tick) {
                 Some(true) => return Some(b),

@@ -31,8 +31,8 @@ pub struct Separation {
     drift: f64,
     /// The lists are stale (never built, or the drone count changed).
     stale: bool,
-    /// Candidate lists, one per drone: `cand[cand_start[i]..cand_start[i + 1]]`.
-    cand_start: Vec<u32>,
+    /// The drones with candidates, each with its list `cand[start..end]`: (drone, start, end).
+    lists: Vec<(u32, u32, u32)>,
     cand: Vec<u32>,
     /// Side of the square holding every drone indexed at the last build, m: no
     /// nearest-neighbour search goes past it (plus the drift).
@@ -62,7 +62,7 @@ impl Separation {
             built_air: Vec::new(),
             drift: 0.0,
             stale: true,
-            cand_start: Vec::new(),
+            lists: Vec::new(),
             cand: Vec::new(),
             extent: 0.0,
         }
@@ -74,35 +74,22 @@ impl Separation {
     pub fn reindex(&mut self, drones: impl IntoIterator<Item = (DVec3, bool)>) {
         self.pos.clear();
         self.air.clear();
-        for (p, a) in drones {
+        // One pass: the snapshot, and how far each airborne drone is from where it was listed
+        // (a drone in the air that was not listed forces a rebuild).
+        let mut drift2: f64 = 0.0;
+        let (built_at, built_air) = (&self.built_at, &self.built_air);
+        for (k, (p, a)) in drones.into_iter().enumerate() {
             self.pos.push(p);
             self.air.push(a);
-        }
-        if !self.stale && self.built_at.len() == self.pos.len() {
-            let mut drift2: f64 = 0.0;
-            for (((p, b), &a), &was) in self
-                .pos
-                .iter()
-                .zip(&self.built_at)
-                .zip(&self.air)
-                .zip(&self.built_air)
-            {
-                // Landed drones are skipped where measured: only airborne ones count.
-                if a {
-                    let (dx, dy) = (p.x - b.x, p.y - b.y);
-                    drift2 = drift2.max(if was {
-                        dx * dx + dy * dy
-                    } else {
-                        f64::INFINITY
-                    });
-                }
+            if a {
+                drift2 = drift2.max(match (built_at.get(k), built_air.get(k)) {
+                    (Some(b), Some(true)) => (p.x - b.x) * (p.x - b.x) + (p.y - b.y) * (p.y - b.y),
+                    _ => f64::INFINITY,
+                });
             }
-            self.drift = drift2.sqrt();
-            self.stale = self.drift > SKIN_M / 2.0;
-        } else {
-            self.stale = true;
         }
-        if self.stale {
+        self.drift = drift2.sqrt();
+        if self.stale || self.built_at.len() != self.pos.len() || self.drift > SKIN_M / 2.0 {
             self.build();
         }
     }
@@ -145,10 +132,10 @@ impl Separation {
         self.built_air.clone_from(&self.air);
         self.drift = 0.0;
         self.stale = false;
-        self.cand_start.clear();
+        self.lists.clear();
         self.cand.clear();
-        self.cand_start.push(0);
         for i in 0..self.pos.len() {
+            let start = self.cand.len() as u32;
             let best = self.per_drone.get(i).copied().unwrap_or(f64::INFINITY);
             if self.air.get(i).copied().unwrap_or(false) && self.points.len() >= 2 {
                 let r = self.radius(i, best) + SKIN_M;
@@ -166,7 +153,10 @@ impl Separation {
                     });
                 }
             }
-            self.cand_start.push(self.cand.len() as u32);
+            let end = self.cand.len() as u32;
+            if end > start {
+                self.lists.push((i as u32, start, end));
+            }
         }
     }
 
@@ -175,17 +165,14 @@ impl Separation {
     pub fn observe(&mut self, drones: impl IntoIterator<Item = (DVec3, bool)>) {
         self.reindex(drones);
         let cd = self.collision_distance;
-        for (i, (&pi, &ai)) in self.pos.iter().zip(&self.air).enumerate() {
-            let (Some(&a), Some(&b), Some(best)) = (
-                self.cand_start.get(i),
-                self.cand_start.get(i + 1),
-                self.per_drone.get_mut(i),
+        for &(i, a, b) in &self.lists {
+            let (Some(&pi), Some(true), Some(best)) = (
+                self.pos.get(i as usize),
+                self.air.get(i as usize),
+                self.per_drone.get_mut(i as usize),
             ) else {
                 continue;
             };
-            if !ai {
-                continue;
-            }
             for &j in self.cand.get(a as usize..b as usize).unwrap_or_default() {
                 let (Some(&pj), Some(true)) = (self.pos.get(j as usize), self.air.get(j as usize))
                 else {
@@ -195,8 +182,8 @@ impl Separation {
                 if d < *best {
                     *best = d;
                 }
-                if d < cd && (i as u32) < j {
-                    self.pairs.insert((i as u32, j));
+                if d < cd && i < j {
+                    self.pairs.insert((i, j));
                 }
             }
         }

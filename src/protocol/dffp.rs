@@ -3,7 +3,7 @@
 //!
 //! The lobe is [`lobe`]; the per-obstacle strength is gamma(d) * max(F1, F2) ([`strength`]).
 
-use super::{escape_direction, gamma, heading_vector, unit_or, Obstacle, Ownship};
+use super::{escape_direction, gamma, heading_vector, unit_or_else, Obstacle, Ownship};
 use crate::params::{DffpParams, Params};
 use glam::DVec3;
 use serde::{Deserialize, Serialize};
@@ -12,7 +12,11 @@ use std::f64::consts::PI;
 /// The angle between heading `h` and the vector `d`, in [0, pi]:
 /// theta = atan2(|H x D|, H . D), H = (sin h, cos h, 0). Three-dimensional, as the thesis's code.
 pub fn theta(h: f64, d: DVec3) -> f64 {
-    let hv = heading_vector(h);
+    theta_of(heading_vector(h), d)
+}
+
+/// [`theta`] from the heading's unit vector, so that a drone's own is worked out once a step.
+fn theta_of(hv: DVec3, d: DVec3) -> f64 {
     libm::atan2(hv.cross(d).length(), hv.dot(d))
 }
 
@@ -41,12 +45,23 @@ pub fn strength(
     o_heading: f64,
     p: &DffpParams,
 ) -> f64 {
+    strength_of(self_pos, heading_vector(self_heading), o_pos, o_heading, p)
+}
+
+/// [`strength`] with the drone's own heading as its unit vector.
+fn strength_of(
+    self_pos: DVec3,
+    self_hv: DVec3,
+    o_pos: DVec3,
+    o_heading: f64,
+    p: &DffpParams,
+) -> f64 {
     let d = o_pos - self_pos;
     let g = gamma(d.length(), p.fr_dist, p.alpha);
     if g == 0.0 {
         return 0.0;
     }
-    let f1 = directional_factor(self_heading, d, p);
+    let f1 = lobe(theta_of(self_hv, d), p.dir_factor, p.dir_ratio);
     let f2 = directional_factor(o_heading, -d, p);
     g * f1.max(f2)
 }
@@ -114,16 +129,16 @@ pub fn z_reduction(ca: f64, ta: f64, limits: VirtualLimits) -> Option<f64> {
 /// this step's limits ([`update_limits`]).
 pub fn repulsion(own: &Ownship, target_z: f64, obstacles: &[Obstacle], p: &Params) -> DVec3 {
     let reduction = z_reduction(own.pos.z, target_z, own.limits);
+    let own_hv = heading_vector(own.heading);
     let mut total = DVec3::ZERO;
     for o in obstacles {
-        let s = strength(own.pos, own.heading, o.pos, o.heading, &p.dffp);
+        let s = strength_of(own.pos, own_hv, o.pos, o.heading, &p.dffp);
         if s == 0.0 {
             continue;
         }
-        let mut r = unit_or(
-            own.pos - o.pos,
-            escape_direction(own.heading, own.index, o.index),
-        ) * s;
+        let mut r = unit_or_else(own.pos - o.pos, || {
+            escape_direction(own.heading, own.index, o.index)
+        }) * s;
         if let Some(k) = reduction {
             r.z *= k;
         }

@@ -1,7 +1,7 @@
 //! FFP, the omnidirectional Force Field Protocol (Wubben et al. 2023): every obstacle inside
 //! fr_dist + alpha pushes horizontally away, with strength gamma(d) whatever its direction.
 
-use super::{escape_direction, gamma, unit_or, Obstacle, Ownship};
+use super::{escape_direction, gamma, unit_or_else, Obstacle, Ownship};
 use crate::params::Params;
 use glam::DVec3;
 
@@ -17,7 +17,7 @@ pub fn repulsion(own: &Ownship, obstacles: &[Obstacle], p: &Params) -> DVec3 {
             continue;
         }
         let flat = DVec3::new(away.x, away.y, 0.0);
-        let dir = unit_or(flat, escape_direction(own.heading, own.index, o.index));
+        let dir = unit_or_else(flat, || escape_direction(own.heading, own.index, o.index));
         total += dir * (g * scale);
     }
     total

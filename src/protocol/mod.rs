@@ -163,11 +163,17 @@ pub const DEGENERATE_M: f64 = 1e-9;
 
 /// `v` normalised, or `fallback` when `v` is too short to have a direction.
 pub fn unit_or(v: DVec3, fallback: DVec3) -> DVec3 {
+    unit_or_else(v, || fallback)
+}
+
+/// As [`unit_or`], working the fallback out only when it is needed (the escape direction costs
+/// a sine and a cosine per obstacle).
+pub fn unit_or_else(v: DVec3, fallback: impl FnOnce() -> DVec3) -> DVec3 {
     let len = v.length();
     if len > DEGENERATE_M {
         v / len
     } else {
-        fallback
+        fallback()
     }
 }
 
