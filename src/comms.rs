@@ -296,4 +296,75 @@ mod tests {
         let sigma = (sq / 3000.0).sqrt();
         assert!((sigma - 0.5).abs() < 0.03, "{sigma}");
     }
+
+    /// Drops at every send, as the channel did before it dropped in batches: the reference.
+    struct Eager {
+        kept: Vec<Vec<Beacon>>,
+        latency: u64,
+        timeout: u64,
+    }
+
+    impl Eager {
+        fn send(&mut self, b: Beacon, sender: usize) {
+            let h = &mut self.kept[sender];
+            h.push(b);
+            while h.len() > 1 {
+                let arrival = h[0].sent_tick + self.latency;
+                if arrival <= b.sent_tick && b.sent_tick - arrival > self.timeout {
+                    h.remove(0);
+                } else {
+                    break;
+                }
+            }
+        }
+
+        fn newest(&self, sender: usize, tick: u64) -> Option<Beacon> {
+            for b in self.kept[sender].iter().rev() {
+                match usable(b, tick, self.latency, self.timeout) {
+                    Some(true) => return Some(*b),
+                    Some(false) => continue,
+                    None => return None,
+                }
+            }
+            None
+        }
+    }
+
+    #[test]
+    fn batched_drops_answer_as_drops_at_every_send() {
+        let mut p = quiet();
+        let mut c = Channel::new(3, &p, 4);
+        let mut e = Eager {
+            kept: vec![Vec::new(); 3],
+            latency: p.latency_ticks(),
+            timeout: c.timeout_ticks,
+        };
+        let mut s = 99u64;
+        let mut next = |m: u64| {
+            s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            (s >> 33) % m
+        };
+        for tick in 0..20_000u64 {
+            for sender in 0..3 {
+                if next(4) == 0 {
+                    let pos = DVec3::splat(tick as f64);
+                    c.send(sender, tick, pos, 0.0, false);
+                    e.send(*c.histories[sender].back().unwrap(), sender);
+                }
+                assert_eq!(c.newest_delivered(sender, tick).copied(), e.newest(sender, tick));
+                assert_eq!(c.heard(0, sender, tick), e.newest(sender, tick));
+            }
+            // Now and then new latency and timeout settings, longer or shorter.
+            if next(500) == 0 {
+                p.comms.latency_s = [0.0, 0.1, 1.0, 3.0][next(4) as usize];
+                p.comms.timeout_s = [0.5, 2.0, 5.0, 9.0][next(4) as usize];
+                c.set_params(&p);
+                (e.latency, e.timeout) = (c.latency_ticks, c.timeout_ticks);
+            }
+        }
+        // At most DROP_EVERY used-up beacons linger per sender.
+        for (h, k) in c.histories.iter().zip(&e.kept) {
+            assert!(h.len() <= k.len() + DROP_EVERY as usize, "{} {}", h.len(), k.len());
+        }
+    }
 }

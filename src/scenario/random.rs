@@ -310,7 +310,7 @@ mod tests {
     fn auto_keeps_the_50_drone_density_and_route_lengths() {
         let want = auto_density_per_km2();
         assert!((want - 45.9).abs() < 0.1, "{want}");
-        let (_, ardusim_route) = density_and_route(&generate(2000, 4).unwrap());
+        let (_, ardusim_route) = density_and_route(&generate(1000, 4).unwrap());
         for n in [500, 4000] {
             let s = generate_in(n, 4, Area::Auto).unwrap();
             let (rho, route) = density_and_route(&s);
