@@ -183,12 +183,18 @@ impl Default for CommsParams {
 pub struct MetricsParams {
     /// Two airborne drones closer than this are a possible collision, m. 10 m: ArduSim's threshold.
     pub collision_distance_m: f64,
+    /// A drone that gets no closer to its waypoint for this long is stalled, s. 30 s: six beacon
+    /// timeouts; long enough that no D-FFP manoeuvre of table 5.1 counts (the longest overhead
+    /// is 14 s), short enough that FFP's head-on stand-off (the two drones held face to face
+    /// for 44 s until the noise tips them aside) does.
+    pub stall_s: f64,
 }
 
 impl Default for MetricsParams {
     fn default() -> Self {
         MetricsParams {
             collision_distance_m: 10.0,
+            stall_s: 30.0,
         }
     }
 }
@@ -273,6 +279,7 @@ impl Params {
             "metrics.collision_distance_m",
             self.metrics.collision_distance_m,
         )?;
+        in_range("metrics.stall_s", self.metrics.stall_s, m.physics_dt_s, 86_400.0)?;
         ticks_of("control.period_s", c.period_s, m.physics_dt_s)?;
         ticks_of("comms.beacon_period_s", k.beacon_period_s, m.physics_dt_s)?;
         Ok(())
@@ -286,6 +293,11 @@ impl Params {
     /// Physics steps per beacon period (validated: at least 1).
     pub fn beacon_ticks(&self) -> u64 {
         ticks_of("", self.comms.beacon_period_s, self.drone.physics_dt_s).unwrap_or(1)
+    }
+
+    /// `metrics.stall_s` in whole physics steps (rounded; at least 1).
+    pub fn stall_ticks(&self) -> u64 {
+        (self.metrics.stall_s / self.drone.physics_dt_s).round().max(1.0) as u64
     }
 
     /// Latency in whole physics steps (rounded to the nearest step).
@@ -334,6 +346,7 @@ impl Params {
             "comms.latency_s" => &mut k.latency_s,
             "comms.noise_sigma_m" => &mut k.noise_sigma_m,
             "metrics.collision_distance_m" => &mut self.metrics.collision_distance_m,
+            "metrics.stall_s" => &mut self.metrics.stall_s,
             _ => return None,
         })
     }
@@ -513,7 +526,7 @@ mod tests {
         let p = Params::default();
         let mut all = Vec::new();
         leaves("", &serde_json::to_value(&p).unwrap(), &mut all);
-        assert!(all.len() >= 27);
+        assert!(all.len() >= 28);
         for (path, value) in all {
             assert_eq!(p.get(&path).unwrap(), value, "{path}");
         }

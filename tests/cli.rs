@@ -67,9 +67,13 @@ fn run_json_has_the_documented_fields() {
         "min_separation_m",
         "possible_collisions",
         "drones",
+        "ended",
+        "stalls",
     ] {
         assert!(v.get(k).is_some(), "missing {k}");
     }
+    assert_eq!(v["ended"], "completed");
+    assert_eq!(v["stalls"], serde_json::json!([]));
     assert_eq!(v["scenario"], "CR90");
     assert_eq!(v["drones"].as_array().unwrap().len(), 2);
     for k in ["id", "time_s", "path_length_m", "min_separation_m"] {

@@ -17,7 +17,9 @@ use dffp::params::{
 };
 use dffp::scenario::builtin::ScenarioInfo;
 use dffp::scenario::{DroneSpec, Scenario};
-use dffp::sim::{frame, DroneReport, RunReport, Status};
+use dffp::metrics::stalls::Ended;
+use dffp::scenario::random::Area;
+use dffp::sim::{frame, DroneReport, RunReport, StallReport, Status};
 use std::path::Path;
 use ts_rs::{Config, TS};
 
@@ -52,6 +54,9 @@ fn generated() -> String {
         decl::<ScenarioInfo>(&cfg),
         decl::<RunReport>(&cfg),
         decl::<DroneReport>(&cfg),
+        decl::<StallReport>(&cfg),
+        decl::<Ended>(&cfg),
+        decl::<Area>(&cfg),
         decl::<Setting>(&cfg),
         decl::<SweepGrid>(&cfg),
         decl::<SweepRow>(&cfg),

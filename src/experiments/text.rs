@@ -4,6 +4,7 @@
 use super::sweep::{SweepResult, SWEEP_MISSIONS};
 use super::thesis::{thesis_overhead_cut_pct, ThesisRow, THESIS_TABLE_5_1, THESIS_TABLE_5_2};
 use super::{mean_min_separation, CANONICAL};
+use crate::metrics::stalls::Ended;
 use crate::sim::RunReport;
 
 /// `v` right-aligned in `width` with `prec` decimals, or `-` when absent.
@@ -14,19 +15,49 @@ pub fn opt(v: Option<f64>, width: usize, prec: usize) -> String {
     }
 }
 
+/// The drones of a run that stalled at least once (see `metrics::stalls`).
+pub fn stalled_drones(r: &RunReport) -> usize {
+    let mut ids: Vec<&str> = r.stalls.iter().map(|s| s.id.as_str()).collect();
+    ids.sort_unstable();
+    ids.dedup();
+    ids.len()
+}
+
+/// How a run that did not complete ended, in words.
+fn not_completed(r: &RunReport) -> &'static str {
+    match r.ended {
+        Some(Ended::Stalled) => "NOT completed: every unfinished drone stalled",
+        _ => "NOT completed within the time limit",
+    }
+}
+
+/// One line on a run's stalls, or nothing when there were none.
+fn stall_line(r: &RunReport) -> String {
+    if r.stalls.is_empty() {
+        return String::new();
+    }
+    let open = r.stalls.iter().filter(|s| s.until_s.is_none()).count();
+    format!(
+        "  stalls: {} drone(s) went metrics.stall_s without progress ({} time(s)), {open} still stalled at the end\n",
+        stalled_drones(r),
+        r.stalls.len()
+    )
+}
+
 /// One run, readably (`dffp run` without `--json`).
 pub fn run_summary(r: &RunReport) -> String {
     let mut s = format!(
-        "{} under {} (seed {}): {}\n  mission time {} s, baseline {} s, overhead {} s\n  minimum separation {} m, possible collisions {}\n",
+        "{} under {} (seed {}): {}\n  mission time {} s, baseline {} s, overhead {} s\n  minimum separation {} m, possible collisions {}\n{}",
         r.scenario,
         r.protocol,
         r.seed,
-        if r.completed { "completed" } else { "NOT completed within the time limit" },
+        if r.completed { "completed" } else { not_completed(r) },
         opt(r.mission_time_s, 0, 2),
         opt(r.baseline_time_s, 0, 2),
         opt(r.overhead_s, 0, 2),
         opt(r.min_separation_m, 0, 2),
-        r.possible_collisions
+        r.possible_collisions,
+        stall_line(r)
     );
     if r.drones.len() <= 20 {
         s.push_str("  drone       time s   path m   min sep m\n");
@@ -147,34 +178,69 @@ pub fn table_5_1(runs: &[RunReport], seed: u64, collision_distance_m: f64) -> St
             below.join(", ")
         ));
     }
+    lines.push(stall_summary(runs));
     lines.join("\n")
+}
+
+/// Which runs had stalled drones, e.g. `Stalled drones: HO ffp 2 (all recovered).`
+fn stall_summary(runs: &[RunReport]) -> String {
+    let stalled: Vec<String> = runs
+        .iter()
+        .filter(|r| !r.stalls.is_empty())
+        .map(|r| {
+            let open = r.stalls.iter().filter(|s| s.until_s.is_none()).count();
+            format!(
+                "{} {} {}{}",
+                r.scenario,
+                r.protocol,
+                stalled_drones(r),
+                if open == 0 {
+                    " (all recovered)".to_string()
+                } else {
+                    format!(" ({open} still stalled at the end)")
+                }
+            )
+        })
+        .collect();
+    if stalled.is_empty() {
+        "Stalled drones (no progress toward a waypoint for metrics.stall_s): none.".to_string()
+    } else {
+        format!(
+            "Stalled drones (no progress toward a waypoint for metrics.stall_s): {}.",
+            stalled.join(", ")
+        )
+    }
 }
 
 /// Table 5.2 (`dffp random`): one D-FFP run per size.
 pub fn table_5_2(runs: &[RunReport], seed: u64) -> String {
     let mut lines = vec![
         format!("Table 5.2 on this model (D-FFP, seed {seed}) | the thesis (ArduSim)"),
-        "drones  total s  overhead s  mean min d  collisions | total s  mean min d  collisions"
+        "drones  total s  overhead s  mean min d  collisions  stalled | total s  mean min d  collisions"
             .to_string(),
     ];
     for (r, (n, tt, tm, tc)) in runs.iter().zip(THESIS_TABLE_5_2) {
         lines.push(format!(
-            "{:>6} {} {} {} {:>11} | {:>7.2} {:>11.2} {:>11}{}",
+            "{:>6} {} {} {} {:>11} {:>8} | {:>7.2} {:>11.2} {:>11}{}",
             n,
             opt(r.mission_time_s, 8, 2),
             opt(r.overhead_s, 11, 2),
             opt(mean_min_separation(r), 11, 2),
             r.possible_collisions,
+            stalled_drones(r),
             tt,
             tm,
             tc,
-            if r.completed {
-                ""
-            } else {
-                "   (did not complete)"
+            match (r.completed, r.ended) {
+                (true, _) => "",
+                (false, Some(Ended::Stalled)) => "   (did not complete: stalled)",
+                (false, _) => "   (did not complete)",
             }
         ));
     }
+    lines.push(
+        "stalled: drones that went metrics.stall_s without getting closer to their waypoint.".to_string(),
+    );
     lines.join("\n")
 }
 

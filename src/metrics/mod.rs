@@ -2,7 +2,9 @@
 //!
 //! - [`separation`]: the thesis's measures: minimum separation (overall and per drone) and
 //!   possible collisions (pairs closer than the collision distance, each counted once).
+//! - [`stalls`]: drones that make no progress toward their waypoint for `metrics.stall_s`.
 
 pub mod separation;
+pub mod stalls;
 
 pub use separation::Separation;

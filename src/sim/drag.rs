@@ -48,6 +48,8 @@ impl World {
         // Moved at once, so that the next frame shows it where the pointer is.
         d.craft.pos = p;
         d.craft.vel = DVec3::ZERO;
+        // Held, it is not stalled; dropped, it starts afresh.
+        self.stalls.settle(i, self.tick);
         // The frame's nearest-drone distances must see the new position before the next step.
         self.reindex();
         Ok(())
@@ -57,6 +59,7 @@ impl World {
     pub fn release(&mut self, i: usize) {
         if let Some(d) = self.drones.get_mut(i) {
             d.held = None;
+            self.stalls.settle(i, self.tick);
         }
     }
 

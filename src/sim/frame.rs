@@ -16,7 +16,7 @@ macro_rules! layout {
 }
 
 layout! {
-    stride = 25;
+    stride = 26;
     /// Position x, y, z (m).
     X = 0;
     /// Velocity x, y, z (m/s).
@@ -47,6 +47,8 @@ layout! {
     VIOLATING = 23;
     /// Distance to the nearest other airborne drone now (m), -1 when there is none.
     NEAREST = 24;
+    /// 1 while stalled: no progress toward its waypoint for `metrics.stall_s`.
+    STALLED = 25;
 }
 
 fn put(s: &mut [f64], at: usize, v: DVec3) {
@@ -96,6 +98,7 @@ impl World {
                 (AVOIDS, flag(spec.avoids)),
                 (VIOLATING, flag(nearest.is_some_and(|m| m < cd))),
                 (NEAREST, nearest.unwrap_or(-1.0)),
+                (STALLED, flag(self.stalls.stalled(i))),
             ];
             for (at, v) in scalars {
                 if let Some(slot) = s.get_mut(at) {

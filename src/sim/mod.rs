@@ -17,6 +17,7 @@ pub mod report;
 
 use crate::comms::Channel;
 use crate::error::{Error, Result};
+use crate::metrics::stalls::Stalls;
 use crate::metrics::Separation;
 use crate::params::Params;
 use crate::protocol::{control_step, Obstacle, Ownship, Protocol};
@@ -25,7 +26,9 @@ use mission::{phase, Schedule};
 use neighbours::BeaconIndex;
 
 pub use mission::{Drone, Status};
-pub use report::{baseline_time, round6, run, run_with_baseline, DroneReport, RunReport};
+pub use report::{
+    baseline_time, round6, run, run_with_baseline, DroneReport, RunReport, StallReport,
+};
 
 /// A running simulation.
 #[derive(Debug, Clone)]
@@ -38,6 +41,7 @@ pub struct World {
     drones: Vec<Drone>,
     channel: Channel,
     separation: Separation,
+    stalls: Stalls,
     beacons: BeaconIndex,
     /// Who beacons and who decides at each tick of their periods.
     beacon_due: Schedule,
@@ -73,6 +77,7 @@ impl World {
             drones,
             channel: Channel::new(n, params, seed),
             separation: Separation::new(n, params.metrics.collision_distance_m),
+            stalls: Stalls::new(n),
             beacons: BeaconIndex::default(),
             beacon_due: Schedule::default(),
             control_due: Schedule::default(),
@@ -122,6 +127,11 @@ impl World {
     /// The separation metrics so far.
     pub fn separation(&self) -> &Separation {
         &self.separation
+    }
+
+    /// The stalls so far (drones without progress toward their waypoint for `metrics.stall_s`).
+    pub fn stalls(&self) -> &Stalls {
+        &self.stalls
     }
 
     /// The radio channel (what each drone has heard).
@@ -232,8 +242,13 @@ impl World {
             return;
         };
         let Some(target) = d.advance_mission(spec, self.tick, &self.params) else {
+            self.stalls.settle(i, self.tick);
             return;
         };
+        let stall_ticks = self.params.stall_ticks();
+        let (pos, wp) = (d.craft.pos, d.waypoint);
+        self.stalls
+            .observe(i, wp, pos.distance(target), pos, self.tick, stall_ticks);
         let own = Ownship {
             pos: d.craft.pos,
             heading: d.craft.heading,

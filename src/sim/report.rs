@@ -3,6 +3,7 @@
 
 use super::World;
 use crate::error::Result;
+use crate::metrics::stalls::Ended;
 use crate::params::Params;
 use crate::protocol::Protocol;
 use crate::scenario::Scenario;
@@ -30,6 +31,39 @@ impl World {
             (Some(m), Some(b)) => Some(round6(m - b)),
             _ => None,
         };
+        // Stalls and how the run ended (see metrics::stalls).
+        let stalls = self
+            .stalls
+            .list()
+            .iter()
+            .map(|s| StallReport {
+                id: self
+                    .scenario
+                    .drones
+                    .get(s.drone)
+                    .map(|d| d.id.clone())
+                    .unwrap_or_default(),
+                since_s: round6(s.since_tick as f64 * dt),
+                until_s: s.until_tick.map(|t| round6(t as f64 * dt)),
+                pos: s.pos.to_array().map(round6),
+            })
+            .collect();
+        let ended = if completed {
+            Some(Ended::Completed)
+        } else if !self.done() {
+            None
+        } else if self
+            .drones
+            .iter()
+            .zip(&self.scenario.drones)
+            .enumerate()
+            .filter(|(_, (d, s))| (!any_coop || s.avoids) && d.finished_tick.is_none())
+            .all(|(i, _)| self.stalls.stalled(i))
+        {
+            Some(Ended::Stalled)
+        } else {
+            Some(Ended::TimeLimit)
+        };
         RunReport {
             scenario: self.scenario.name.clone(),
             protocol: self.protocol.name().to_string(),
@@ -52,6 +86,8 @@ impl World {
                     min_separation_m: self.separation.of(i).map(round6),
                 })
                 .collect(),
+            ended,
+            stalls,
         }
     }
 }
@@ -85,6 +121,26 @@ pub struct RunReport {
     pub possible_collisions: u64,
     /// Per drone, in scenario order.
     pub drones: Vec<DroneReport>,
+    /// `completed`, `time_limit` (some unfinished drone was still getting closer) or `stalled`
+    /// (every unfinished drone was stalled); null while the run goes on.
+    pub ended: Option<Ended>,
+    /// Every stall, in the order detected: a drone without progress toward its waypoint for
+    /// `metrics.stall_s` (see `metrics::stalls`). Empty when none.
+    pub stalls: Vec<StallReport>,
+}
+
+/// One stall.
+#[derive(Debug, Clone, PartialEq, Serialize, TS)]
+pub struct StallReport {
+    /// Drone id.
+    pub id: String,
+    /// Its last progress toward its waypoint before the stall, s.
+    pub since_s: f64,
+    /// When it made progress again (or was dropped by the user, or its mission ended), s; null
+    /// while still stalled at the end.
+    pub until_s: Option<f64>,
+    /// Where it was when the stall was detected (`metrics.stall_s` after `since_s`), m.
+    pub pos: [f64; 3],
 }
 
 /// One drone's figures.

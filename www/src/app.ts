@@ -13,7 +13,7 @@ import { Pool, Cancelled } from './workers';
 import { SeparationChart } from './charts';
 import { Sliders, scenarioButtons } from './controls';
 import { renderMetrics } from './metrics';
-import { STATE, STATUS, type ParamInfo, type Params, type ProtocolName, type Scenario, type ScenarioInfo } from './types';
+import { STATE, STATUS, type Area, type ParamInfo, type Params, type ProtocolName, type Scenario, type ScenarioInfo } from './types';
 
 /** The pane titles, by protocol. */
 export const TITLES: Record<ProtocolName, string> = {
@@ -73,10 +73,11 @@ export class App {
     for (const fn of this.listeners[event]) fn();
   }
 
-  /** Loads a built-in or random scenario; returns the error shown, if any. */
-  loadNamed(name: string, drones?: number, seed?: number): string | null {
+  /** Loads a built-in or random scenario (`area` for random: 'ardusim', 'auto' or
+   * {density}); returns the error shown, if any. */
+  loadNamed(name: string, drones?: number, seed?: number, area?: Area): string | null {
     try {
-      const s = core.getScenario(name, drones ?? null, seed ?? this.seed) as Scenario;
+      const s = core.getScenario(name, drones ?? null, seed ?? this.seed, area ?? null) as Scenario;
       if (seed !== undefined) this.seed = seed;
       return this.load(s);
     } catch (e) {
@@ -196,7 +197,7 @@ export class App {
     this.lastMetrics = now;
     this.lab.updateReports();
     this.chart.sample(this.lab);
-    renderMetrics(this.lab, getParam(this.params, 'metrics.collision_distance_m'));
+    renderMetrics(this.lab, getParam(this.params, 'metrics.collision_distance_m'), getParam(this.params, 'metrics.stall_s'));
   }
 
   /** Index of the live drone nearest to a canvas point within `radius` px, or -1. */

@@ -3,7 +3,7 @@
 
 import { byId } from './dom';
 import type { Lab } from './sim';
-import type { RunReport } from './types';
+import { STATE, type RunReport } from './types';
 
 const NAMES = { none: 'No avoidance', ffp: 'FFP', dffp: 'D-FFP' } as const;
 
@@ -11,7 +11,7 @@ function fmt(v: number | null | undefined, d = 2): string {
   return v === null || v === undefined || !Number.isFinite(v) ? '—' : v.toFixed(d);
 }
 
-export function renderMetrics(lab: Lab, safety: number): void {
+export function renderMetrics(lab: Lab, safety: number, stallS: number): void {
   const base = lab.baseline;
   lab.panes.forEach((p, k) => {
     const r = p.report!;
@@ -23,6 +23,9 @@ export function renderMetrics(lab: Lab, safety: number): void {
     const running = base !== null && t > base ? t - base : null;
     const over = finished ? fmt(r.overhead_s) : running !== null ? `≥ ${fmt(running)}` : '—';
     const min = r.min_separation_m;
+    // Drones stalled now: no progress toward their waypoint for metrics.stall_s.
+    let stalled = 0;
+    for (let o = STATE.STALLED; o < p.state.length; o += STATE.STRIDE) if (p.state[o] === 1) stalled++;
     const box = document.getElementById(`metrics-${k}`);
     if (!box) return;
     box.innerHTML =
@@ -30,7 +33,8 @@ export function renderMetrics(lab: Lab, safety: number): void {
       `<span><b>Overhead</b><span data-m="overhead">${over}</span> s</span>` +
       `<span><b>Min separation</b><span data-m="minsep" class="${min !== null && min < safety ? 'bad' : ''}">${fmt(min)}</span> m</span>` +
       `<span><b>Possible collisions</b><span data-m="collisions" class="${r.possible_collisions ? 'bad' : ''}">${r.possible_collisions}</span></span>` +
-      `<span><b>Status</b><span data-m="status">${finished ? 'finished' : timedOut ? 'time limit — not finished' : 'flying'}</span></span>`;
+      `<span><b>Stalled</b><span data-m="stalled" class="${stalled ? 'bad' : ''}" title="drones with no progress toward their waypoint for ${fmt(stallS, 0)} s">${stalled}</span></span>` +
+      `<span><b>Status</b><span data-m="status">${finished ? 'finished' : timedOut ? (r.ended === 'stalled' ? 'time limit — stalled' : 'time limit — not finished') : 'flying'}</span></span>`;
   });
   byId('compare').textContent = compareLine(lab.panes.map((p) => p.report!), lab.panes.map((p) => NAMES[p.protocol]), base);
 }

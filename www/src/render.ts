@@ -29,6 +29,8 @@ export const ISO_LEVELS = [0.9, 0.6, 0.3, 0.1];
 /** The lobe is filled down to this level, the level the pixel test looks for. */
 export const LOBE_FILL_LEVEL = 0.3;
 export const LOBE_FILL = 'rgba(255, 140, 0, 0.28)';
+/** The square round a stalled drone. */
+export const STALL_COLOUR = '#d98c00';
 
 function nice(m: number): number {
   const steps = [1, 2, 5];
@@ -213,10 +215,18 @@ export function drawPane(
     ctx.lineWidth = st[o + STATE.HELD] === 1 ? 3 : 1.5;
     ctx.fill();
     ctx.stroke();
+    // Stalled (no progress toward its waypoint for metrics.stall_s): an amber square round it.
+    const stalled = st[o + STATE.STALLED] === 1;
+    if (stalled) {
+      const r = size * 1.8;
+      ctx.strokeStyle = STALL_COLOUR;
+      ctx.lineWidth = 2;
+      ctx.strokeRect(px - r, py - r, 2 * r, 2 * r);
+    }
     if (!small) {
       ctx.fillStyle = '#333';
       ctx.font = '11px system-ui, sans-serif';
-      ctx.fillText(`${scenario.drones[i]!.id} ${st[o + STATE.X + 2]!.toFixed(0)} m`, px + 12, py - 8);
+      ctx.fillText(`${scenario.drones[i]!.id} ${st[o + STATE.X + 2]!.toFixed(0)} m${stalled ? ' stalled' : ''}`, px + 12, py - 8);
     }
   }
 

@@ -171,7 +171,14 @@ export type MetricsParams = {
 /**
  * Two airborne drones closer than this are a possible collision, m. 10 m: ArduSim's threshold.
  */
-collision_distance_m: number, };
+collision_distance_m: number, 
+/**
+ * A drone that gets no closer to its waypoint for this long is stalled, s. 30 s: six beacon
+ * timeouts; long enough that no D-FFP manoeuvre of table 5.1 counts (the longest overhead
+ * is 14 s), short enough that FFP's head-on stand-off (the two drones held face to face
+ * for 44 s until the noise tips them aside) does.
+ */
+stall_s: number, };
 
 /**
  * One slider of the lab: a parameter's path, label, unit and sensible range.
@@ -316,7 +323,17 @@ possible_collisions: bigint,
 /**
  * Per drone, in scenario order.
  */
-drones: Array<DroneReport>, };
+drones: Array<DroneReport>, 
+/**
+ * `completed`, `time_limit` (some unfinished drone was still getting closer) or `stalled`
+ * (every unfinished drone was stalled); null while the run goes on.
+ */
+ended: Ended | null, 
+/**
+ * Every stall, in the order detected: a drone without progress toward its waypoint for
+ * `metrics.stall_s` (see `metrics::stalls`). Empty when none.
+ */
+stalls: Array<StallReport>, };
 
 /**
  * One drone's figures.
@@ -338,6 +355,38 @@ path_length_m: number,
  * Its smallest distance to another airborne drone, m.
  */
 min_separation_m: number | null, };
+
+/**
+ * One stall.
+ */
+export type StallReport = { 
+/**
+ * Drone id.
+ */
+id: string, 
+/**
+ * Its last progress toward its waypoint before the stall, s.
+ */
+since_s: number, 
+/**
+ * When it made progress again (or was dropped by the user, or its mission ended), s; null
+ * while still stalled at the end.
+ */
+until_s: number | null, 
+/**
+ * Where it was when the stall was detected (`metrics.stall_s` after `since_s`), m.
+ */
+pos: [number, number, number], };
+
+/**
+ * How a run ended, as `run --json` reports it.
+ */
+export type Ended = "completed" | "time_limit" | "stalled";
+
+/**
+ * Where a random mission's drones start.
+ */
+export type Area = "ardusim" | "auto" | { "density": number };
 
 /**
  * One D-FFP setting of the sweep.
@@ -429,7 +478,7 @@ ranked: Array<SweepRow>, };
 
 /** Offsets into the per-frame state, `STATE.STRIDE` numbers per drone (src/sim/frame.rs). */
 export const STATE = {
-  STRIDE: 25,
+  STRIDE: 26,
   X: 0,
   VX: 3,
   HEADING: 6,
@@ -445,6 +494,7 @@ export const STATE = {
   AVOIDS: 22,
   VIOLATING: 23,
   NEAREST: 24,
+  STALLED: 25,
 } as const;
 
 /** The status codes in `STATE.STATUS` (src/sim/mission.rs). */
