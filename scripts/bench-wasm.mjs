@@ -3,8 +3,9 @@
 // through `target/release/dffp run --json`; the two answers must be identical, and the script
 // prints both times (the fastest of --repeat tries) and their ratio.
 //   bash scripts/wasm.sh && cargo build --release && node scripts/bench-wasm.mjs [--chromium] [--repeat 3]
-// Timing is wall time: run it on an idle machine, or read the ratio, which load skews less.
-import { execFileSync } from 'node:child_process';
+// Times are CPU time (user + system) by default, which other processes on the machine barely
+// change; --wall measures wall time instead (for an idle machine).
+import { execFileSync, spawnSync } from 'node:child_process';
 import { readFileSync } from 'node:fs';
 import { performance } from 'node:perf_hooks';
 import { isDeepStrictEqual } from 'node:util';
@@ -33,14 +34,43 @@ const RUNS = [
   { name: 'HO, FFP, no noise (268 s)', req: { scenario: 'HO', protocol: 'ffp', params: { comms: { noise_sigma_m: 0 } } }, argv: ['--scenario', 'HO', '--protocol', 'ffp', '--params', 'QUIET'] },
 ];
 
+// In Chromium the page can only read the wall clock: then both sides use it.
+const wall = flag('--wall') || flag('--chromium');
+
+/** This process's CPU time, s (or the wall clock with --wall). */
+function clock() {
+  if (wall) return performance.now() / 1000;
+  const u = process.cpuUsage();
+  return (u.user + u.system) / 1e6;
+}
+
 function fastest(fn) {
   let best = Number.POSITIVE_INFINITY, out;
   for (let k = 0; k < repeat; k++) {
-    const t0 = performance.now();
+    const t0 = clock();
     out = fn();
-    best = Math.min(best, (performance.now() - t0) / 1000);
+    best = Math.min(best, clock() - t0);
   }
   return { s: best, out };
+}
+
+/** Runs the CLI once: its JSON and its CPU time (the shell's `times`, to the millisecond), or
+ * the wall time with --wall. */
+function cliOnce(argv) {
+  if (wall) {
+    const t0 = performance.now();
+    const out = JSON.parse(execFileSync(cli, argv, { encoding: 'utf8' }));
+    return { s: (performance.now() - t0) / 1000, out };
+  }
+  const r = spawnSync('bash', ['-c', '"$0" "$@"; times >&2', cli, ...argv], { encoding: 'utf8' });
+  if (r.status !== 0) throw new Error(`${cli} ${argv.join(' ')}: ${r.stderr}`);
+  // `times`: the shell's user and system time, then its children's: "0m0.276s 0m0.004s".
+  const children = r.stderr.trim().split('\n').at(-1) ?? '';
+  const secs = children.split(/\s+/).map((t) => {
+    const m = /^(\d+)m([\d.]+)s$/.exec(t);
+    return m ? Number(m[1]) * 60 + Number(m[2]) : Number.NaN;
+  });
+  return { s: secs.reduce((a, b) => a + b, 0), out: JSON.parse(r.stdout) };
 }
 
 async function nativeRun(run) {
@@ -53,7 +83,12 @@ async function nativeRun(run) {
     writeFileSync(f, JSON.stringify(files[a]));
     return f;
   });
-  return fastest(() => JSON.parse(execFileSync(cli, ['run', ...argv, '--json'], { encoding: 'utf8' })));
+  let best = { s: Number.POSITIVE_INFINITY, out: null };
+  for (let k = 0; k < repeat; k++) {
+    const r = cliOnce(['run', ...argv, '--json']);
+    if (r.s < best.s) best = r;
+  }
+  return best;
 }
 
 /** A function that flies a request in the WASM build, in Node or in Chromium, timed there. */
@@ -100,7 +135,8 @@ async function wasmRunner() {
 }
 
 const wasm = await wasmRunner();
-console.log(`WASM (${pkg.replace(root, '')}) in ${wasm.where} against ${cli.replace(root, '')}, fastest of ${repeat}:`);
+const measure = wall ? 'wall time' : 'CPU time';
+console.log(`WASM (${pkg.replace(root, '')}) in ${wasm.where} against ${cli.replace(root, '')}, ${measure}, fastest of ${repeat}:`);
 console.log('run                                              native s   wasm s   wasm/native');
 let nat = 0, was = 0;
 const rows = [];

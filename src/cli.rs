@@ -2,6 +2,7 @@
 //! number it prints comes from `dffp::sim` and `dffp::experiments`.
 
 use clap::{Parser, Subcommand};
+use dffp::experiments::shard::{merge, run_shard, Shard};
 use dffp::experiments::sweep::{self, SweepGrid, SweepResult};
 use dffp::experiments::{self, text};
 use dffp::request::resolve_run;
@@ -116,6 +117,20 @@ enum Cmd {
         /// Rows to print (text mode).
         #[arg(long, default_value_t = 10)]
         top: usize,
+        /// The grid, a JSON file with the four arrays fr_dist, alpha, dir_factor, dir_ratio
+        /// (table 4.1's when absent).
+        #[arg(long, value_name = "FILE")]
+        grid: Option<String>,
+        /// Fly only the K-th of N slices (1 <= K <= N) and print it as JSON for `dffp merge`.
+        #[arg(long, value_name = "K/N")]
+        shard: Option<String>,
+    },
+    /// Merge the outputs of `dffp sweep --shard K/N --json` (all N of them) into what the
+    /// unsharded `dffp sweep --json` prints.
+    Merge {
+        /// The shard files, in any order.
+        #[arg(required = true)]
+        files: Vec<String>,
     },
     /// One control step per JSON line on stdin, one JSON line out (see the README).
     Step,
@@ -211,16 +226,19 @@ fn cmd_random(c: &Common) -> Result<()> {
     Ok(())
 }
 
-/// The table 4.1 sweep on every core, timed.
-fn run_sweep(params: &Params, seed: u64) -> Result<SweepResult> {
+/// A sweep of `grid` on every core, timed.
+fn run_sweep(grid: &SweepGrid, params: &Params, seed: u64) -> Result<SweepResult> {
     let t0 = Instant::now();
-    let rows = sweep::sweep(
-        &SweepGrid::default(),
-        params,
-        seed,
-        sweep::default_threads(),
-    )?;
+    let rows = sweep::sweep(grid, params, seed, sweep::default_threads())?;
     Ok(SweepResult::from_rows(rows, t0.elapsed().as_secs_f64()))
+}
+
+/// `--grid FILE`, or table 4.1's grid.
+fn load_grid(path: &Option<String>) -> Result<SweepGrid> {
+    match path {
+        None => Ok(SweepGrid::default()),
+        Some(p) => dffp::error::parse_json(&read_file(p)?).map_err(|e| e.context(p)),
+    }
 }
 
 fn sweep_csv(result: &SweepResult) -> String {
@@ -247,10 +265,28 @@ fn sweep_csv(result: &SweepResult) -> String {
     text
 }
 
-fn cmd_sweep(c: &Common, csv: &Option<String>, top: usize) -> Result<()> {
+fn cmd_sweep(
+    c: &Common,
+    csv: &Option<String>,
+    top: usize,
+    grid: &Option<String>,
+    shard: &Option<String>,
+) -> Result<()> {
     let seed = parse_seed(&c.seed)?;
     let params = load_params(&c.params)?;
-    let result = run_sweep(&params, seed)?;
+    let grid = load_grid(grid)?;
+    if let Some(k_of_n) = shard {
+        let shard = Shard::parse(k_of_n)?;
+        out(&run_shard(
+            &grid,
+            &params,
+            seed,
+            shard,
+            sweep::default_threads(),
+        )?);
+        return Ok(());
+    }
+    let result = run_sweep(&grid, &params, seed)?;
     if let Some(path) = csv {
         std::fs::write(path, sweep_csv(&result))
             .map_err(|e| Error::new(format!("{path}: cannot write ({e})")))?;
@@ -344,7 +380,7 @@ fn cmd_bench(as_json: bool, seconds: f64) -> Result<()> {
             real_time_factor: sim_s / wall,
         });
     }
-    let sweep_wall = run_sweep(&params, random::DEFAULT_SEED)?.wall_time_s;
+    let sweep_wall = run_sweep(&SweepGrid::default(), &params, random::DEFAULT_SEED)?.wall_time_s;
     if as_json {
         out(&json(
             &serde_json::json!({ "random_dffp": rows, "sweep_missions": 324, "sweep_wall_s": sweep_wall }),
@@ -437,7 +473,19 @@ pub fn main() -> ExitCode {
         } => cmd_run(scenario, protocol, random, common),
         Cmd::Table { common } => cmd_table(common),
         Cmd::Random { common } => cmd_random(common),
-        Cmd::Sweep { common, csv, top } => cmd_sweep(common, csv, *top),
+        Cmd::Sweep {
+            common,
+            csv,
+            top,
+            grid,
+            shard,
+        } => cmd_sweep(common, csv, *top, grid, shard),
+        Cmd::Merge { files } => files
+            .iter()
+            .map(|f| Ok((f.clone(), read_file(f)?)))
+            .collect::<Result<Vec<_>>>()
+            .and_then(|texts| merge(&texts))
+            .map(|m| out(&m)),
         Cmd::Step => cmd_step(),
         Cmd::Bench { json, seconds } => cmd_bench(*json, *seconds),
     };

@@ -341,7 +341,9 @@ mod tests {
         };
         let mut s = 99u64;
         let mut next = |m: u64| {
-            s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            s = s
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
             (s >> 33) % m
         };
         for tick in 0..20_000u64 {
@@ -351,7 +353,10 @@ mod tests {
                     c.send(sender, tick, pos, 0.0, false);
                     e.send(*c.histories[sender].back().unwrap(), sender);
                 }
-                assert_eq!(c.newest_delivered(sender, tick).copied(), e.newest(sender, tick));
+                assert_eq!(
+                    c.newest_delivered(sender, tick).copied(),
+                    e.newest(sender, tick)
+                );
                 assert_eq!(c.heard(0, sender, tick), e.newest(sender, tick));
             }
             // Now and then new latency and timeout settings, longer or shorter.
@@ -364,7 +369,12 @@ mod tests {
         }
         // At most DROP_EVERY used-up beacons linger per sender.
         for (h, k) in c.histories.iter().zip(&e.kept) {
-            assert!(h.len() <= k.len() + DROP_EVERY as usize, "{} {}", h.len(), k.len());
+            assert!(
+                h.len() <= k.len() + DROP_EVERY as usize,
+                "{} {}",
+                h.len(),
+                k.len()
+            );
         }
     }
 }

@@ -279,7 +279,12 @@ impl Params {
             "metrics.collision_distance_m",
             self.metrics.collision_distance_m,
         )?;
-        in_range("metrics.stall_s", self.metrics.stall_s, m.physics_dt_s, 86_400.0)?;
+        in_range(
+            "metrics.stall_s",
+            self.metrics.stall_s,
+            m.physics_dt_s,
+            86_400.0,
+        )?;
         ticks_of("control.period_s", c.period_s, m.physics_dt_s)?;
         ticks_of("comms.beacon_period_s", k.beacon_period_s, m.physics_dt_s)?;
         Ok(())
@@ -297,7 +302,9 @@ impl Params {
 
     /// `metrics.stall_s` in whole physics steps (rounded; at least 1).
     pub fn stall_ticks(&self) -> u64 {
-        (self.metrics.stall_s / self.drone.physics_dt_s).round().max(1.0) as u64
+        (self.metrics.stall_s / self.drone.physics_dt_s)
+            .round()
+            .max(1.0) as u64
     }
 
     /// Latency in whole physics steps (rounded to the nearest step).

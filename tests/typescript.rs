@@ -11,14 +11,14 @@
 )]
 
 use dffp::experiments::sweep::{Setting, SweepGrid, SweepResult, SweepRow};
+use dffp::metrics::stalls::Ended;
 use dffp::params::{
     CommsParams, ControlParams, DffpParams, DroneParams, FfpParams, MetricsParams, ParamInfo,
     Params,
 };
 use dffp::scenario::builtin::ScenarioInfo;
-use dffp::scenario::{DroneSpec, Scenario};
-use dffp::metrics::stalls::Ended;
 use dffp::scenario::random::Area;
+use dffp::scenario::{DroneSpec, Scenario};
 use dffp::sim::{frame, DroneReport, RunReport, StallReport, Status};
 use std::path::Path;
 use ts_rs::{Config, TS};

@@ -4,7 +4,10 @@
 //! - [`thesis`]: the published figures, to print beside ours.
 //! - [`sweep`]: the grid of D-FFP settings, run on every core, ranked.
 //! - [`text`]: the tables as the command line prints them.
+//! - `shard`: a sweep split over machines and merged back (native only).
 
+#[cfg(not(target_arch = "wasm32"))]
+pub mod shard;
 pub mod sweep;
 pub mod text;
 pub mod thesis;

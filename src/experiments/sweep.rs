@@ -191,13 +191,24 @@ pub fn run_setting(
     })
 }
 
+/// What a row is ranked by: (not safe, total overhead), incomplete settings last.
+pub fn rank_key(safe: bool, total_overhead_s: Option<f64>) -> (bool, f64) {
+    (!safe, total_overhead_s.unwrap_or(f64::INFINITY))
+}
+
+/// The ranking's order on [`rank_key`]s: safe first, then by least total overhead.
+pub fn rank_order(a: (bool, f64), b: (bool, f64)) -> std::cmp::Ordering {
+    a.0.cmp(&b.0).then(a.1.total_cmp(&b.1))
+}
+
 /// Orders sweep rows: safe settings first by least total overhead, then the rest likewise.
 /// Stable, so equal rows keep grid order and the ranking is the same however it was computed.
 pub fn rank(rows: &mut [SweepRow]) {
     rows.sort_by(|a, b| {
-        let key = |r: &SweepRow| (!r.safe, r.total_overhead_s.unwrap_or(f64::INFINITY));
-        let (ka, kb) = (key(a), key(b));
-        ka.0.cmp(&kb.0).then(ka.1.total_cmp(&kb.1))
+        rank_order(
+            rank_key(a.safe, a.total_overhead_s),
+            rank_key(b.safe, b.total_overhead_s),
+        )
     });
 }
 

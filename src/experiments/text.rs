@@ -239,7 +239,8 @@ pub fn table_5_2(runs: &[RunReport], seed: u64) -> String {
         ));
     }
     lines.push(
-        "stalled: drones that went metrics.stall_s without getting closer to their waypoint.".to_string(),
+        "stalled: drones that went metrics.stall_s without getting closer to their waypoint."
+            .to_string(),
     );
     lines.join("\n")
 }

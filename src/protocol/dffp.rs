@@ -203,7 +203,9 @@ mod tests {
         }
         // 0.1 is under the floor: a closed ring all round (r = 70 + 30 sqrt(0.5) behind).
         let ring = iso_line(0.1, &P, 720);
-        assert!(ring.iter().all(|p| (p[0] * p[0] + p[1] * p[1]).sqrt() > 90.0));
+        assert!(ring
+            .iter()
+            .all(|p| (p[0] * p[0] + p[1] * p[1]).sqrt() > 90.0));
         // 0.5 is above the floor: only the lobe, reaching furthest straight ahead.
         let lobe_line = iso_line(0.5, &P, 720);
         assert_eq!(lobe_line[0], [0.0, 0.0]);
