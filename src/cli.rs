@@ -56,11 +56,7 @@ struct RandomArgs {
 
 impl RandomArgs {
     fn area(&self) -> Result<Option<Area>> {
-        match (&self.area, self.density) {
-            (Some(a), _) => Area::parse(a).map(Some),
-            (None, Some(d)) => Area::density(d).map(Some),
-            (None, None) => Ok(None),
-        }
+        Area::of(self.area.as_deref(), self.density)
     }
 }
 

@@ -34,10 +34,13 @@ pub struct RunRequest {
     /// Drones, for `random`.
     #[serde(default)]
     pub drones: Option<usize>,
-    /// Where `random` draws its missions: `"ardusim"` (the default), `"auto"` (table 5.2's
-    /// 50-drone density at any N) or `{"density": drones per km²}`.
+    /// Where `random` starts its drones: `"ardusim"` (the default) or `"auto"` (table 5.2's
+    /// 50-drone density at any N).
     #[serde(default)]
-    pub area: Option<Area>,
+    pub area: Option<String>,
+    /// As `area: "auto"`, at this many drones per km².
+    #[serde(default)]
+    pub density: Option<f64>,
 }
 
 /// A run's inputs, resolved and checked.
@@ -87,7 +90,7 @@ impl RunRequest {
             self.params.clone(),
             seed,
             self.drones,
-            self.area,
+            Area::of(self.area.as_deref(), self.density)?,
         )
     }
 
@@ -144,27 +147,19 @@ mod tests {
     fn area_auto_and_density() {
         let r = parse_request(r#"{"scenario": "random", "drones": 60, "area": "auto"}"#).unwrap();
         let s = r.resolve().unwrap().scenario;
+        let want = crate::scenario::random::generate_in(60, 5, Area::Auto).unwrap();
+        assert_eq!(s, want);
+        let r = parse_request(r#"{"scenario": "random", "density": 200}"#).unwrap();
+        let s = r.resolve().unwrap().scenario;
+        assert!(s.description.contains("200.0 per km²"), "{}", s.description);
+        let r = parse_request(r#"{"scenario": "random", "density": -2}"#).unwrap();
+        let e = r.resolve().unwrap_err();
+        assert!(e.message().starts_with("density: must be"), "{e}");
+        let r = parse_request(r#"{"scenario": "random", "area": "big"}"#).unwrap();
+        let e = r.resolve().unwrap_err();
         assert_eq!(
-            s,
-            crate::scenario::random::generate_in(60, 5, Area::Auto).unwrap()
-        );
-        let r = parse_request(r#"{"scenario": "random", "area": {"density": 200}}"#).unwrap();
-        assert!(r
-            .resolve()
-            .unwrap()
-            .scenario
-            .description
-            .contains("200.0 per km²"));
-        let r = parse_request(r#"{"scenario": "random", "area": {"density": -2}}"#).unwrap();
-        assert!(r
-            .resolve()
-            .unwrap_err()
-            .message()
-            .starts_with("density: must be"));
-        let e = parse_request(r#"{"scenario": "random", "area": "big"}"#).unwrap_err();
-        assert!(
-            e.message().starts_with("run: area: unknown variant `big`"),
-            "{e}"
+            e.message(),
+            "area: must be \"ardusim\" or \"auto\" (got \"big\")"
         );
     }
 

@@ -13,6 +13,7 @@ use crate::protocol::dffp::iso_line;
 use crate::request::{parse_request, resolve_run};
 use crate::scenario::builtin::catalog;
 use crate::scenario::kml::Placemark;
+use crate::scenario::random::Area;
 use crate::scenario::source::{
     from_json_file, from_kml_placemarks, resolve, seed_from_f64, ScenarioSource,
 };
@@ -80,21 +81,18 @@ pub fn scenarios() -> JsValue {
     to_js(&catalog())
 }
 
-/// A scenario object: a built-in name, or `random` with `drones`, `seed` and `area` (`"ardusim"`,
-/// `"auto"` or `{density}`, as a request's `area`), resolved as the CLI resolves it.
+/// A scenario object: a built-in name, or `random` with `drones`, `seed` and `area` (`"ardusim"`
+/// or `"auto"`) or `density` (drones per km²), resolved as the CLI resolves it.
 #[wasm_bindgen(js_name = getScenario)]
 pub fn get_scenario(
     name: &str,
     drones: Option<u32>,
     seed: Option<f64>,
-    area: JsValue,
+    area: Option<String>,
+    density: Option<f64>,
 ) -> Result<JsValue, JsError> {
     let seed = seed_from(seed)?.unwrap_or(crate::scenario::random::DEFAULT_SEED);
-    let area = if area.is_undefined() || area.is_null() {
-        None
-    } else {
-        Some(from_js(area, "area")?)
-    };
+    let area = Area::of(area.as_deref(), density).map_err(js_err)?;
     let s = resolve(
         &ScenarioSource::Name(name.to_string()),
         drones.map(|d| d as usize),

@@ -17,7 +17,6 @@ use dffp::params::{
     Params,
 };
 use dffp::scenario::builtin::ScenarioInfo;
-use dffp::scenario::random::Area;
 use dffp::scenario::{DroneSpec, Scenario};
 use dffp::sim::{frame, DroneReport, RunReport, StallReport, Status};
 use std::path::Path;
@@ -56,7 +55,6 @@ fn generated() -> String {
         decl::<DroneReport>(&cfg),
         decl::<StallReport>(&cfg),
         decl::<Ended>(&cfg),
-        decl::<Area>(&cfg),
         decl::<Setting>(&cfg),
         decl::<SweepGrid>(&cfg),
         decl::<SweepRow>(&cfg),

@@ -30,7 +30,7 @@ fn every_scenario_loads_steps_and_reads_back() {
     let stride = STRIDE;
     for name in ["CR90", "SD45", "OD45", "HO", "TO", "3D"] {
         for protocol in ["ffp", "dffp"] {
-            let scenario = get_scenario(name, None, None, JsValue::UNDEFINED).unwrap();
+            let scenario = get_scenario(name, None, None, None, None).unwrap();
             let n = js_sys::Array::from(&get(&scenario, "drones")).length() as usize;
             let mut sim = Sim::new(scenario, protocol, JsValue::UNDEFINED, 5.0).unwrap();
             let before = sim.state();
@@ -105,7 +105,7 @@ fn bad_input_throws_the_core_message() {
             assert!(m.contains("unknown field `sneed`"), "{m}");
         }
     }
-    let e = get_scenario("random", Some(0), None, JsValue::UNDEFINED).unwrap_err();
+    let e = get_scenario("random", Some(0), None, None, None).unwrap_err();
     assert!(message(e).contains("at least 1 drone"));
     // Seeds are checked as the command line checks them, not cast.
     for bad in [f64::NAN, -1.0, 2.5] {
@@ -115,7 +115,7 @@ fn bad_input_throws_the_core_message() {
             "{bad}"
         );
     }
-    let e = get_scenario("HO", Some(3), None, JsValue::UNDEFINED).unwrap_err();
+    let e = get_scenario("HO", Some(3), None, None, None).unwrap_err();
     assert_eq!(
         message(e),
         "drones: only applies to the scenario \"random\""

@@ -6,6 +6,24 @@
 use dffp::{Params, Protocol, World};
 use libfuzzer_sys::fuzz_target;
 
+/// Equal to within a few units in the last place: serde_json's fast float parser (the same in
+/// both builds; its exact one would cost the page 13 KB) may read a 17-digit number back one
+/// unit off.
+fn close(a: f64, b: f64) -> bool {
+    a == b || (a - b).abs() <= 1e-15 * a.abs().max(b.abs())
+}
+
+/// Every numeric parameter.
+const PATHS: [&str; 28] = [
+    "ffp.fr_dist", "ffp.alpha", "dffp.fr_dist", "dffp.alpha", "dffp.dir_factor",
+    "dffp.dir_ratio", "dffp.floor_min", "dffp.ceiling_max", "dffp.limit_margin",
+    "dffp.altitude_band", "control.max_speed", "control.t_dist", "control.repulsion_gain",
+    "control.waypoint_radius", "control.period_s", "drone.accel_h", "drone.climb_rate",
+    "drone.descent_rate", "drone.accel_z", "drone.yaw_rate_deg_s", "drone.physics_dt_s",
+    "comms.beacon_period_s", "comms.timeout_s", "comms.loss", "comms.latency_s",
+    "comms.noise_sigma_m", "metrics.collision_distance_m", "metrics.stall_s",
+];
+
 fuzz_target!(|data: &[u8]| {
     let Ok(text) = std::str::from_utf8(data) else {
         return;
@@ -14,9 +32,10 @@ fuzz_target!(|data: &[u8]| {
         Err(e) => assert!(!e.message().contains('\n'), "{}", e.message()),
         Ok(p) => {
             let back = Params::from_json(&p.to_json_pretty()).expect("it reads back");
-            assert_eq!(back.dffp, p.dffp);
-            assert_eq!(back.control, p.control);
-            assert_eq!(back.comms, p.comms);
+            for path in PATHS {
+                let (a, b) = (back.get(path).expect("a path"), p.get(path).expect("a path"));
+                assert!(close(a, b), "{path}: {a} {b}");
+            }
             let ho = dffp::scenario::builtin("HO").expect("HO is built in");
             for protocol in [Protocol::Ffp, Protocol::Dffp] {
                 let mut w = World::new(&ho, protocol, &p, 3).expect("valid parameters fly");

@@ -12,9 +12,7 @@ use crate::error::{Error, Result};
 use crate::rng::{uniform, Purpose, Streams};
 use crate::spatial::Grid;
 use rand_chacha::ChaCha8Rng;
-use serde::{Deserialize, Serialize};
 use std::fmt;
-use ts_rs::TS;
 
 /// ArduSim magnetics' random area, degrees: (SW lat, SW lon, NE lat, NE lon).
 pub const AREA_DEG: (f64, f64, f64, f64) = (39.47, -0.34, 39.4825, -0.33087);
@@ -46,8 +44,7 @@ pub const DENSITY_DRONES: usize = 50;
 pub const MAX_DENSITY_PER_KM2: f64 = 1000.0;
 
 /// Where a random mission's drones start.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, TS)]
-#[serde(rename_all = "lowercase")]
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Area {
     /// ArduSim's area as it is (784 m x 1390 m), grown only beyond [`AREA_DRONES`] drones: table
     /// 5.2's set-up, where more drones means denser traffic. The default.
@@ -60,6 +57,17 @@ pub enum Area {
 }
 
 impl Area {
+    /// The area of `--area` / a request's `area` (`ardusim` or `auto`) or `--density` / its
+    /// `density` (drones per km²); `None` when neither is given (ArduSim's). Not both.
+    pub fn of(area: Option<&str>, density: Option<f64>) -> Result<Option<Area>> {
+        match (area, density) {
+            (Some(_), Some(_)) => Err(Error::field("density", "give area or density, not both")),
+            (Some(a), None) => Area::parse(a).map(Some),
+            (None, Some(d)) => Area::density(d).map(Some),
+            (None, None) => Ok(None),
+        }
+    }
+
     /// Parses `ardusim` or `auto` (any case), as `--area` and a request's `area` take them.
     pub fn parse(text: &str) -> Result<Area> {
         match text.to_ascii_lowercase().as_str() {
@@ -291,6 +299,12 @@ mod tests {
             .message()
             .starts_with("density: "));
         assert_eq!(Area::parse("AUTO").unwrap(), Area::Auto);
+        assert_eq!(
+            Area::of(None, Some(20.0)).unwrap(),
+            Some(Area::Density(20.0))
+        );
+        assert_eq!(Area::of(None, None).unwrap(), None);
+        assert!(Area::of(Some("auto"), Some(20.0)).is_err());
     }
 
     /// Starts per km² over the start area, and the mean route length.

@@ -6,7 +6,7 @@ import type { Clock } from './clock';
 import { core } from './core';
 import { errorText, showError } from './errors';
 import type { Fuzzer } from './fuzz';
-import { STATE, STATUS, type Area, type Params, type RunReport, type Scenario, type ScenarioInfo } from './types';
+import { STATE, STATUS, type Params, type RandomArea, type RunReport, type Scenario, type ScenarioInfo } from './types';
 
 export function makeApi(app: App, clock: Clock, fuzzer: () => Fuzzer | null) {
   return {
@@ -18,8 +18,8 @@ export function makeApi(app: App, clock: Clock, fuzzer: () => Fuzzer | null) {
     lab: {
       /** A built-in name (with `drones` and `seed` for random), or a scenario object (defaults
        * filled in and checked by the core); returns the error shown, or null. */
-      load: (s: string | object, opts: { drones?: number; seed?: number; area?: Area } = {}) => {
-        if (typeof s === 'string') return app.loadNamed(s, opts.drones, opts.seed, opts.area);
+      load: (s: string | object, opts: { drones?: number; seed?: number } & RandomArea = {}) => {
+        if (typeof s === 'string') return app.loadNamed(s, opts.drones, opts.seed, opts);
         try {
           return app.load(core.checkScenario(s) as Scenario);
         } catch (e) {

@@ -9,11 +9,12 @@ import { baselineKey, getParam, withParam } from './params';
 import { Lab, DEFAULT_PROTOCOLS } from './sim';
 import { drawPane, ISO_LEVELS, type DrawOptions, type FieldShapes } from './render';
 import { View } from './view';
+import type { RandomArea } from './types';
 import { Pool, Cancelled } from './workers';
 import { SeparationChart } from './charts';
 import { Sliders, scenarioButtons } from './controls';
 import { renderMetrics } from './metrics';
-import { STATE, STATUS, type Area, type ParamInfo, type Params, type ProtocolName, type Scenario, type ScenarioInfo } from './types';
+import { STATE, STATUS, type ParamInfo, type Params, type ProtocolName, type Scenario, type ScenarioInfo } from './types';
 
 /** The pane titles, by protocol. */
 export const TITLES: Record<ProtocolName, string> = {
@@ -73,11 +74,11 @@ export class App {
     for (const fn of this.listeners[event]) fn();
   }
 
-  /** Loads a built-in or random scenario (`area` for random: 'ardusim', 'auto' or
-   * {density}); returns the error shown, if any. */
-  loadNamed(name: string, drones?: number, seed?: number, area?: Area): string | null {
+  /** Loads a built-in or random scenario (for random, `area` 'ardusim' or 'auto', or a
+   * `density` in drones per km²); returns the error shown, if any. */
+  loadNamed(name: string, drones?: number, seed?: number, where: RandomArea = {}): string | null {
     try {
-      const s = core.getScenario(name, drones ?? null, seed ?? this.seed, area ?? null) as Scenario;
+      const s = core.getScenario(name, drones ?? null, seed ?? this.seed, where.area ?? null, where.density ?? null) as Scenario;
       if (seed !== undefined) this.seed = seed;
       return this.load(s);
     } catch (e) {

@@ -14,3 +14,7 @@ export type PartialParams = { [K in keyof Params]?: Params[K] extends object ? P
 
 /** The numeric sections of the parameters, by name. */
 export type ParamSection = Exclude<keyof Params, 'format'>;
+
+/** Where a random mission starts its drones: ArduSim's area (the default), an area that keeps
+ * table 5.2's 50-drone density ('auto'), or a density in drones per km². */
+export type RandomArea = { area?: 'ardusim' | 'auto'; density?: number };

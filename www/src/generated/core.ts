@@ -384,11 +384,6 @@ pos: [number, number, number], };
 export type Ended = "completed" | "time_limit" | "stalled";
 
 /**
- * Where a random mission's drones start.
- */
-export type Area = "ardusim" | "auto" | { "density": number };
-
-/**
  * One D-FFP setting of the sweep.
  */
 export type Setting = { 
