@@ -75,7 +75,9 @@ impl Streams {
         let bytes = rng.get_seed();
         let mut key = [0u32; 8];
         for (k, b) in key.iter_mut().zip(bytes.chunks_exact(4)) {
-            *k = u32::from_le_bytes([b[0], b[1], b[2], b[3]]);
+            if let Ok(b) = <[u8; 4]>::try_from(b) {
+                *k = u32::from_le_bytes(b);
+            }
         }
         Streams { key, rng }
     }

@@ -21,6 +21,7 @@ use crate::scenario::Scenario;
 use crate::sim::{baseline_time, World};
 use serde::de::DeserializeOwned;
 use serde::Serialize;
+use std::sync::atomic::{AtomicBool, Ordering};
 use wasm_bindgen::prelude::*;
 
 fn js_err(e: Error) -> JsError {
@@ -68,6 +69,23 @@ fn start() {
     std::panic::set_hook(Box::new(|info| {
         web_sys::console::error_1(&format!("dffp internal error: {info}").into());
     }));
+}
+
+/// Armed by [`arm_trap`]: the next `Sim.step` traps.
+static TRAP: AtomicBool = AtomicBool::new(false);
+
+/// For the end-to-end test of the crash screen only (not part of the API): the next call to
+/// `Sim.step` panics, which aborts into a WebAssembly trap as any panic in the core would.
+#[doc(hidden)]
+#[wasm_bindgen(js_name = __armTrap)]
+pub fn arm_trap() {
+    TRAP.store(true, Ordering::Relaxed);
+}
+
+#[allow(clippy::panic)]
+#[cold]
+fn trap() -> ! {
+    panic!("the test trap (__armTrap) went off")
 }
 
 #[wasm_bindgen]
@@ -228,6 +246,9 @@ impl Sim {
 
     /// Advances `n` physics steps (0.02 s each by default), stopping at the end of the run.
     pub fn step(&mut self, n: u32) {
+        if TRAP.swap(false, Ordering::Relaxed) {
+            trap();
+        }
         for _ in 0..n {
             if self.world.done() {
                 break;

@@ -2,6 +2,8 @@
 #![cfg(not(target_arch = "wasm32"))]
 // Test code: a panic is how a test fails.
 #![allow(
+    // Measuring the fixtures natively: std's maths is fine here.
+    clippy::disallowed_methods,
     clippy::unwrap_used,
     clippy::expect_used,
     clippy::panic,

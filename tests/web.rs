@@ -10,7 +10,7 @@
 )]
 
 use dffp::sim::frame::STRIDE;
-use dffp::wasm::{get_scenario, run, scenario_from_placemarks, Sim};
+use dffp::wasm::{baseline_time_js, get_scenario, run, scenario_from_placemarks, Sim};
 use wasm_bindgen::JsValue;
 use wasm_bindgen_test::*;
 
@@ -151,4 +151,26 @@ fn placemarks_import_like_the_command_line() {
         message(e),
         "x/mine.kml: no Placemark with a LineString in the KML"
     );
+}
+
+#[wasm_bindgen_test]
+fn a_run_and_a_stepped_sim_agree() {
+    // The same lossy, delayed random run two ways in the browser: `dffp.run` (the request
+    // parsed as JSON) and a live Sim stepped to its end with the baseline from a worker's call.
+    let params = r#"{"comms": {"loss": 0.2, "latency_s": 0.2}, "metrics": {"stall_s": 15}}"#;
+    let req = format!(
+        r#"{{"scenario": "random", "drones": 20, "seed": 3, "protocol": "ffp", "params": {params}}}"#
+    );
+    let one = run(js_sys::JSON::parse(&req).unwrap()).unwrap();
+    let scenario = get_scenario("random", Some(20), Some(3.0), None, None).unwrap();
+    let p = || js_sys::JSON::parse(params).unwrap();
+    let base = baseline_time_js(scenario.clone(), p(), 3.0).unwrap();
+    let mut sim = Sim::new(scenario, "ffp", p(), 3.0).unwrap();
+    while !sim.done() {
+        sim.step(1000);
+    }
+    let two = sim.report(base);
+    let text = |v: &JsValue| String::from(js_sys::JSON::stringify(v).unwrap());
+    assert_eq!(text(&one), text(&two));
+    assert!(text(&one).contains("\"ended\":"), "{}", text(&one));
 }

@@ -57,6 +57,8 @@ export function makeApi(app: App, clock: Clock, fuzzer: () => Fuzzer | null) {
       stop: () => fuzzer()?.stop(),
       stats: () => fuzzer()?.stats() ?? null,
     },
+    /** For the crash-screen test only: the core traps at its next step, as a panic would. */
+    __armTrap: () => core.__armTrap(),
   };
 }
 
