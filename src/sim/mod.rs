@@ -228,11 +228,13 @@ impl World {
                 self.control(i);
             }
         }
-        for d in &mut self.drones {
-            d.fly(&self.params.drone);
-        }
         self.tick += 1;
-        self.observe();
+        // Each airframe flies, then the metrics take its true position while it is in cache.
+        let p = &self.params.drone;
+        self.separation.observe(self.drones.iter_mut().map(|d| {
+            d.fly(p);
+            (d.craft.pos, d.status.airborne())
+        }));
     }
 
     /// One control step of drone `i`: its mission, then the protocol's command from what it has
