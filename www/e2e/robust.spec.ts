@@ -164,3 +164,25 @@ test('a trap inside the WASM shows the crash screen, and Reset brings back a wor
   expect(await page.evaluate(() => window.dffp.lab.time())).toBeGreaterThan(0.2);
   expect(await page.evaluate(() => window.dffp.lab.frames())).toBeGreaterThan(5);
 });
+
+test('stalled drones are marked and counted; a large mission from the address loads', async ({ page }) => {
+  // Loading the second pane grows the WASM memory, which detaches the first pane's view of
+  // its state: the page renews it (this address used to fall back to CR90 with a TypeError).
+  const problems = await open(page, './?scenario=random&drones=50&seed=1');
+  await expect(page.locator('#error')).toBeHidden();
+  expect(await page.evaluate(() => window.dffp.lab.scenario().name)).toBe('random-50');
+  await page.evaluate(() => window.dffp.lab.runToEnd());
+  // Seed 1 leaves six D-FFP drones stalled at the end (tests/stalls.rs): counted under the pane.
+  const m = page.locator('#metrics-1');
+  await expect(m.locator('[data-m=stalled]')).toHaveText('6', { timeout: 30_000 });
+  await expect(m.locator('[data-m=status]')).toHaveText('time limit — stalled');
+  const flags = await page.evaluate(() => {
+    const L = window.dffp.lab.layout();
+    const s = window.dffp.lab.state()[1]!;
+    let n = 0;
+    for (let o = L.STALLED; o < s.length; o += L.STRIDE) n += s[o]!;
+    return n;
+  });
+  expect(flags).toBe(6);
+  expect(problems).toEqual([]);
+});

@@ -68,15 +68,21 @@ export class Pane {
     this.recordTrail();
   }
 
-  /** The per-frame state, `STATE.STRIDE` numbers per drone: a view into WASM memory, valid
-   * until the next call into the core that may allocate (refresh() renews it). */
+  /** The per-frame state, `STATE.STRIDE` numbers per drone: a view into WASM memory. A call
+   * into the core that grows the memory (another pane loading, say) detaches the old view; the
+   * state itself stays where it was, so the view is renewed on the spot. */
   get state(): Float64Array {
+    if (this.view.buffer !== wasmMemory().buffer) this.renewView();
     return this.view;
   }
 
   /** Has the core write the state, and renews the view if the memory moved or grew. */
   refresh(): void {
     this.sim.refresh();
+    this.renewView();
+  }
+
+  private renewView(): void {
     const ptr = this.sim.statePtr();
     const len = this.sim.stateLen();
     const buf = wasmMemory().buffer;
