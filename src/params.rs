@@ -199,6 +199,9 @@ impl Default for MetricsParams {
     }
 }
 
+/// The longest control or beacon period accepted, s.
+pub const MAX_PERIOD_S: f64 = 60.0;
+
 /// Integer number of physics steps in `period`, or an error naming `field`.
 fn ticks_of(field: &str, period: f64, dt: f64) -> Result<u64> {
     let n = (period / dt).round();
@@ -261,6 +264,8 @@ impl Params {
         non_negative("control.t_dist", c.t_dist)?;
         non_negative("control.repulsion_gain", c.repulsion_gain)?;
         positive("control.waypoint_radius", c.waypoint_radius)?;
+        // A minute at most: a drone that decides (or beacons) less often flies blind.
+        in_range("control.period_s", c.period_s, 0.0, MAX_PERIOD_S)?;
         positive("control.period_s", c.period_s)?;
         let m = &self.drone;
         positive("drone.accel_h", m.accel_h)?;
@@ -270,6 +275,12 @@ impl Params {
         positive("drone.yaw_rate_deg_s", m.yaw_rate_deg_s)?;
         in_range("drone.physics_dt_s", m.physics_dt_s, 0.001, 0.1)?;
         let k = &self.comms;
+        in_range(
+            "comms.beacon_period_s",
+            k.beacon_period_s,
+            0.0,
+            MAX_PERIOD_S,
+        )?;
         positive("comms.beacon_period_s", k.beacon_period_s)?;
         positive("comms.timeout_s", k.timeout_s)?;
         in_range("comms.loss", k.loss, 0.0, 1.0)?;

@@ -203,34 +203,47 @@ impl Drone {
 /// Drone `i` of `n` acts at this offset within a period of `ticks`, so that the drones'
 /// control steps and beacons are spread over the period instead of all falling on one tick.
 pub(crate) fn phase(i: usize, n: usize, ticks: u64) -> u64 {
-    (i as u64 * ticks) / (n.max(1) as u64)
+    // In 128 bits: i * ticks overflows 64 for the longest periods a file may ask for.
+    (u128::from(i as u64) * u128::from(ticks) / (n.max(1) as u128)) as u64
 }
 
 /// Who acts at which tick of a period: the drones of each phase, in drone order, so that a step
 /// visits the tenth of the drones that beacon (or decide) instead of checking all of them.
+/// Only the phases some drone has are stored: a period may be far longer than the drone count.
 #[derive(Debug, Clone, Default)]
 pub(crate) struct Schedule {
-    by_phase: Vec<Vec<u32>>,
+    period: u64,
+    /// (phase, the drones with it), by phase.
+    by_phase: Vec<(u64, Vec<u32>)>,
 }
 
 impl Schedule {
     /// The schedule of drones with these `phases` (one per drone) in a period of `ticks`.
     pub(crate) fn new(phases: impl Iterator<Item = u64>, ticks: u64) -> Schedule {
-        let mut by_phase = vec![Vec::new(); ticks.max(1) as usize];
+        let mut by_phase: Vec<(u64, Vec<u32>)> = Vec::new();
         for (i, p) in phases.enumerate() {
-            if let Some(list) = by_phase.get_mut(p as usize) {
-                list.push(i as u32);
+            match by_phase.binary_search_by_key(&p, |e| e.0) {
+                Ok(k) => {
+                    if let Some(e) = by_phase.get_mut(k) {
+                        e.1.push(i as u32);
+                    }
+                }
+                Err(k) => by_phase.insert(k, (p, vec![i as u32])),
             }
         }
-        Schedule { by_phase }
+        Schedule {
+            period: ticks.max(1),
+            by_phase,
+        }
     }
 
     /// The drones due at `tick`, in drone order: those whose phase is `tick` mod the period.
     pub(crate) fn due(&self, tick: u64) -> &[u32] {
-        let n = self.by_phase.len().max(1) as u64;
-        self.by_phase
-            .get((tick % n) as usize)
-            .map_or(&[], Vec::as_slice)
+        let p = tick % self.period.max(1);
+        match self.by_phase.binary_search_by_key(&p, |e| e.0) {
+            Ok(k) => self.by_phase.get(k).map_or(&[], |e| e.1.as_slice()),
+            Err(_) => &[],
+        }
     }
 }
 
@@ -296,9 +309,9 @@ mod tests {
 
     #[test]
     fn the_schedule_is_the_phase_test() {
-        for (n, ticks) in [(1, 10), (4, 10), (37, 10), (5, 1), (1000, 7)] {
+        for (n, ticks) in [(1, 10), (4, 10), (37, 10), (5, 1), (1000, 7), (3, 1 << 40)] {
             let s = Schedule::new((0..n).map(|i| phase(i, n, ticks)), ticks);
-            for t in 0..3 * ticks {
+            for t in (0..3 * ticks.min(1000)).chain([ticks / 3, 2 * ticks / 3, ticks + 1]) {
                 let want: Vec<u32> = (0..n)
                     .filter(|&i| t % ticks == phase(i, n, ticks))
                     .map(|i| i as u32)
