@@ -298,6 +298,56 @@ fn every_bad_input_is_one_line_and_exit_2() {
         None,
         "--seconds: must be in (0, 3600]",
     );
+    fails(
+        &["run", "--scenario", "HO", "--area", "auto"],
+        None,
+        "area: only applies to the scenario \"random\"",
+    );
+    fails(
+        &["run", "--scenario", "random", "--area", "wide"],
+        None,
+        "area: must be \"ardusim\" or \"auto\" (got \"wide\")",
+    );
+    fails(
+        &["run", "--scenario", "random", "--area", "auto", "--density", "9"],
+        None,
+        "cannot be used with",
+    );
+    fails(
+        &["run", "--scenario", "random", "--density", "0"],
+        None,
+        "density: must be a number of drones per km² above 0",
+    );
+    fails(&["merge"], None, "required");
+}
+
+#[test]
+fn bench_json_has_the_10000_drone_row() {
+    // A tenth of a simulated second each: the rows, not the speed, are what is checked here.
+    let o = dffp(&["bench", "--json", "--seconds", "0.1"], None);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let rows = v["random_dffp"].as_array().unwrap();
+    let sizes: Vec<(u64, &str)> = rows
+        .iter()
+        .map(|r| (r["drones"].as_u64().unwrap(), r["area"].as_str().unwrap()))
+        .collect();
+    assert_eq!(
+        sizes,
+        [
+            (2, "ardusim"),
+            (10, "ardusim"),
+            (50, "ardusim"),
+            (200, "ardusim"),
+            (1000, "ardusim"),
+            (1000, "auto"),
+            (10_000, "auto")
+        ]
+    );
+    for r in rows {
+        assert!((r["simulated_s"].as_f64().unwrap() - 0.1).abs() < 1e-9, "{r}");
+        assert!(r["real_time_factor"].as_f64().unwrap() > 0.0, "{r}");
+    }
 }
 
 #[test]
