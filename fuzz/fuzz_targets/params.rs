@@ -6,12 +6,8 @@
 use dffp::{Params, Protocol, World};
 use libfuzzer_sys::fuzz_target;
 
-/// Equal to within a few units in the last place: serde_json's fast float parser (the same in
-/// both builds; its exact one would cost the page 13 KB) may read a 17-digit number back one
-/// unit off.
-fn close(a: f64, b: f64) -> bool {
-    a == b || (a - b).abs() <= 1e-15 * a.abs().max(b.abs())
-}
+#[path = "common.rs"]
+mod common;
 
 /// Every numeric parameter.
 const PATHS: [&str; 28] = [
@@ -34,7 +30,7 @@ fuzz_target!(|data: &[u8]| {
             let back = Params::from_json(&p.to_json_pretty()).expect("it reads back");
             for path in PATHS {
                 let (a, b) = (back.get(path).expect("a path"), p.get(path).expect("a path"));
-                assert!(close(a, b), "{path}: {a} {b}");
+                assert!(common::close(a, b), "{path}: {a} {b}");
             }
             let ho = dffp::scenario::builtin("HO").expect("HO is built in");
             for protocol in [Protocol::Ffp, Protocol::Dffp] {
