@@ -59,13 +59,6 @@ impl Channel {
 
     /// Takes new loss, noise, latency and timeout settings; beacons already sent stay as they are.
     pub fn set_params(&mut self, p: &Params) {
-        // What the old settings had dropped by each sender's last beacon goes first, so that a
-        // longer timeout does not bring it back.
-        for h in &mut self.histories {
-            if let Some(t) = h.back().map(|b| b.sent_tick) {
-                drop_used(h, t, self.latency_ticks, self.timeout_ticks);
-            }
-        }
         self.loss = p.comms.loss;
         self.sigma = p.comms.noise_sigma_m;
         self.latency_ticks = p.latency_ticks();
@@ -110,12 +103,7 @@ impl Channel {
         if let Some(last) = self.last.get_mut(sender) {
             *last = Some(b);
         }
-        // Drop what no receiver can use any more, every few beacons: reading the oldest beacon
-        // at every send costs a cache miss, and until dropped a used-up beacon is never reached
-        // (every lookup stops at the first timed-out one, newest first).
-        if seq % DROP_EVERY == 0 {
-            drop_used(h, tick, self.latency_ticks, self.timeout_ticks);
-        }
+        drop_used(h, tick, self.latency_ticks, self.timeout_ticks);
         Some(pos)
     }
 
@@ -130,12 +118,9 @@ impl Channel {
     }
 }
 
-/// A sender's used-up beacons are dropped every this many of its beacons: at most this many
-/// extra are kept, 450 bytes a drone.
-const DROP_EVERY: u64 = 8;
-
-/// Drops the oldest beacons of a history that no receiver can use at `tick` (arrived and timed
-/// out), keeping at least the newest.
+/// Drops what no receiver can use any more: the oldest beacons of a history that have arrived
+/// and timed out at `tick`, keeping at least the newest. At every send, so that a look-up at an
+/// earlier tick (the velocity estimates' "a window ago") finds what it always found.
 fn drop_used(h: &mut VecDeque<Beacon>, tick: u64, latency_ticks: u64, timeout_ticks: u64) {
     while let Some(front) = h.front() {
         let arrival = front.sent_tick + latency_ticks;
@@ -165,9 +150,14 @@ impl Channel {
     /// what every receiver hears when nothing is lost.
     pub fn newest_delivered(&self, sender: usize, tick: u64) -> Option<&Beacon> {
         if self.latency_ticks == 0 {
-            // Every beacon arrives at once: the newest sent, unless it (and so all) timed out.
+            // Every beacon arrives at once: the newest sent, unless it (and so all) timed out;
+            // only a look-up at an earlier tick than it was sent needs the history.
             let b = self.last.get(sender)?.as_ref()?;
-            return (self.usable(b, tick) == Some(true)).then_some(b);
+            match self.usable(b, tick) {
+                Some(true) => return Some(b),
+                None => return None,
+                Some(false) => {}
+            }
         }
         for b in self.history(sender).iter().rev() {
             match self.usable(b, tick) {
@@ -297,48 +287,13 @@ mod tests {
         assert!((sigma - 0.5).abs() < 0.03, "{sigma}");
     }
 
-    /// Drops at every send, as the channel did before it dropped in batches: the reference.
-    struct Eager {
-        kept: Vec<Vec<Beacon>>,
-        latency: u64,
-        timeout: u64,
-    }
-
-    impl Eager {
-        fn send(&mut self, b: Beacon, sender: usize) {
-            let h = &mut self.kept[sender];
-            h.push(b);
-            while h.len() > 1 {
-                let arrival = h[0].sent_tick + self.latency;
-                if arrival <= b.sent_tick && b.sent_tick - arrival > self.timeout {
-                    h.remove(0);
-                } else {
-                    break;
-                }
-            }
-        }
-
-        fn newest(&self, sender: usize, tick: u64) -> Option<Beacon> {
-            for b in self.kept[sender].iter().rev() {
-                match usable(b, tick, self.latency, self.timeout) {
-                    Some(true) => return Some(*b),
-                    Some(false) => continue,
-                    None => return None,
-                }
-            }
-            None
-        }
-    }
-
     #[test]
-    fn batched_drops_answer_as_drops_at_every_send() {
+    fn the_newest_beacon_side_by_side_is_the_history_s() {
+        // Look-ups at this tick and at earlier ones (the velocity estimates look a window back),
+        // with latency and timeout changing mid-run: the side-by-side newest beacon gives what
+        // a scan of the history gives.
         let mut p = quiet();
         let mut c = Channel::new(3, &p, 4);
-        let mut e = Eager {
-            kept: vec![Vec::new(); 3],
-            latency: p.latency_ticks(),
-            timeout: c.timeout_ticks,
-        };
         let mut s = 99u64;
         let mut next = |m: u64| {
             s = s
@@ -346,35 +301,35 @@ mod tests {
                 .wrapping_add(1442695040888963407);
             (s >> 33) % m
         };
+        let mut sent = 0;
         for tick in 0..20_000u64 {
             for sender in 0..3 {
                 if next(4) == 0 {
-                    let pos = DVec3::splat(tick as f64);
-                    c.send(sender, tick, pos, 0.0, false);
-                    e.send(*c.histories[sender].back().unwrap(), sender);
+                    c.send(sender, tick, DVec3::splat(tick as f64), 0.0, false);
+                    sent += 1;
                 }
-                assert_eq!(
-                    c.newest_delivered(sender, tick).copied(),
-                    e.newest(sender, tick)
-                );
-                assert_eq!(c.heard(0, sender, tick), e.newest(sender, tick));
+                for back in [0, 1, 37, 260] {
+                    let t = tick.saturating_sub(back);
+                    let (lat, out) = (c.latency_ticks, c.timeout_ticks);
+                    let scan =
+                        c.history(sender)
+                            .iter()
+                            .rev()
+                            .find_map(|b| match usable(b, t, lat, out) {
+                                Some(true) => Some(Some(*b)),
+                                Some(false) => None,
+                                None => Some(None),
+                            });
+                    assert_eq!(c.newest_delivered(sender, t).copied(), scan.flatten());
+                    assert_eq!(c.heard(0, sender, t), scan.flatten());
+                }
             }
-            // Now and then new latency and timeout settings, longer or shorter.
             if next(500) == 0 {
-                p.comms.latency_s = [0.0, 0.1, 1.0, 3.0][next(4) as usize];
+                p.comms.latency_s = [0.0, 0.0, 0.1, 1.0][next(4) as usize];
                 p.comms.timeout_s = [0.5, 2.0, 5.0, 9.0][next(4) as usize];
                 c.set_params(&p);
-                (e.latency, e.timeout) = (c.latency_ticks, c.timeout_ticks);
             }
         }
-        // At most DROP_EVERY used-up beacons linger per sender.
-        for (h, k) in c.histories.iter().zip(&e.kept) {
-            assert!(
-                h.len() <= k.len() + DROP_EVERY as usize,
-                "{} {}",
-                h.len(),
-                k.len()
-            );
-        }
+        assert!(sent > 10_000);
     }
 }

@@ -309,7 +309,15 @@ fn every_bad_input_is_one_line_and_exit_2() {
         "area: must be \"ardusim\" or \"auto\" (got \"wide\")",
     );
     fails(
-        &["run", "--scenario", "random", "--area", "auto", "--density", "9"],
+        &[
+            "run",
+            "--scenario",
+            "random",
+            "--area",
+            "auto",
+            "--density",
+            "9",
+        ],
         None,
         "cannot be used with",
     );
@@ -345,7 +353,10 @@ fn bench_json_has_the_10000_drone_row() {
         ]
     );
     for r in rows {
-        assert!((r["simulated_s"].as_f64().unwrap() - 0.1).abs() < 1e-9, "{r}");
+        assert!(
+            (r["simulated_s"].as_f64().unwrap() - 0.1).abs() < 1e-9,
+            "{r}"
+        );
         assert!(r["real_time_factor"].as_f64().unwrap() > 0.0, "{r}");
     }
 }

@@ -37,6 +37,8 @@ pub struct Separation {
     /// Side of the square holding every drone indexed at the last build, m: no
     /// nearest-neighbour search goes past it (plus the drift).
     extent: f64,
+    /// The pairs closer than the collision distance at the last observation, (i, j, d), i < j.
+    inside: Vec<(u32, u32, f64)>,
 }
 
 /// Cell size of the separation grid, m: a few collision distances, so that the usual query
@@ -65,6 +67,7 @@ impl Separation {
             lists: Vec::new(),
             cand: Vec::new(),
             extent: 0.0,
+            inside: Vec::new(),
         }
     }
 
@@ -164,6 +167,7 @@ impl Separation {
     /// drone against its candidates (see the type's documentation for why that is exact).
     pub fn observe(&mut self, drones: impl IntoIterator<Item = (DVec3, bool)>) {
         self.reindex(drones);
+        self.inside.clear();
         let cd = self.collision_distance;
         for &(i, a, b) in &self.lists {
             let (Some(&pi), Some(true), Some(best)) = (
@@ -184,6 +188,7 @@ impl Separation {
                 }
                 if d < cd && i < j {
                     self.pairs.insert((i, j));
+                    self.inside.push((i, j, d));
                 }
             }
         }
@@ -234,6 +239,12 @@ impl Separation {
     /// Distinct pairs that came closer than the collision distance.
     pub fn collisions(&self) -> usize {
         self.pairs.len()
+    }
+
+    /// The pairs closer than the collision distance at the last observation, (i, j, d) with
+    /// i < j, in no particular order.
+    pub fn inside(&self) -> &[(u32, u32, f64)] {
+        &self.inside
     }
 
     /// The pairs themselves, as drone indices (lower first).
@@ -291,5 +302,16 @@ mod tests {
             assert_eq!(m.nearest(i), want.is_finite().then_some(want), "drone {i}");
         }
         assert_eq!(m.pairs, pairs);
+        // The pairs inside now, against all pairs of the last snapshot.
+        let mut inside: Vec<(u32, u32)> = m.inside().iter().map(|&(i, j, _)| (i, j)).collect();
+        inside.sort_unstable();
+        let want: Vec<(u32, u32)> = (0..n)
+            .flat_map(|i| (i + 1..n).map(move |j| (i, j)))
+            .filter(|&(i, j)| {
+                last_air[i] && last_air[j] && last_pos[i].distance(last_pos[j]) < 10.0
+            })
+            .map(|(i, j)| (i as u32, j as u32))
+            .collect();
+        assert_eq!(inside, want);
     }
 }
