@@ -1,8 +1,9 @@
-//! A uniform grid over the horizontal plane, rebuilt every step: the neighbours of a drone are
-//! found in the cells its query square overlaps instead of among all N drones.
+//! A uniform grid over the horizontal plane: the neighbours of a drone are found in the cells its
+//! query square overlaps instead of among all N drones. Its users rebuild it once the points have
+//! moved a few metres (the separation metrics' lists, the beacon index), every second or so.
 //!
 //! Hand-written because it is a counting sort and a loop (about 60 lines), and a tree crate
-//! would be rebuilt 50 times per simulated second for no gain at these sizes.
+//! would be rebuilt that often for no gain at these sizes.
 // Indexing stays in the counting sort: every cell key is clamped into range where it is
 // computed (`min(n - 1)`), and this runs for every drone 50 times per simulated second.
 #![allow(clippy::indexing_slicing)]
