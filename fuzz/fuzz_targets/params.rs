@@ -11,13 +11,34 @@ mod common;
 
 /// Every numeric parameter.
 const PATHS: [&str; 28] = [
-    "ffp.fr_dist", "ffp.alpha", "dffp.fr_dist", "dffp.alpha", "dffp.dir_factor",
-    "dffp.dir_ratio", "dffp.floor_min", "dffp.ceiling_max", "dffp.limit_margin",
-    "dffp.altitude_band", "control.max_speed", "control.t_dist", "control.repulsion_gain",
-    "control.waypoint_radius", "control.period_s", "drone.accel_h", "drone.climb_rate",
-    "drone.descent_rate", "drone.accel_z", "drone.yaw_rate_deg_s", "drone.physics_dt_s",
-    "comms.beacon_period_s", "comms.timeout_s", "comms.loss", "comms.latency_s",
-    "comms.noise_sigma_m", "metrics.collision_distance_m", "metrics.stall_s",
+    "ffp.fr_dist",
+    "ffp.alpha",
+    "dffp.fr_dist",
+    "dffp.alpha",
+    "dffp.dir_factor",
+    "dffp.dir_ratio",
+    "dffp.floor_min",
+    "dffp.ceiling_max",
+    "dffp.limit_margin",
+    "dffp.altitude_band",
+    "control.max_speed",
+    "control.t_dist",
+    "control.repulsion_gain",
+    "control.waypoint_radius",
+    "control.period_s",
+    "drone.accel_h",
+    "drone.climb_rate",
+    "drone.descent_rate",
+    "drone.accel_z",
+    "drone.yaw_rate_deg_s",
+    "drone.physics_dt_s",
+    "comms.beacon_period_s",
+    "comms.timeout_s",
+    "comms.loss",
+    "comms.latency_s",
+    "comms.noise_sigma_m",
+    "metrics.collision_distance_m",
+    "metrics.stall_s",
 ];
 
 fuzz_target!(|data: &[u8]| {
@@ -29,7 +50,10 @@ fuzz_target!(|data: &[u8]| {
         Ok(p) => {
             let back = Params::from_json(&p.to_json_pretty()).expect("it reads back");
             for path in PATHS {
-                let (a, b) = (back.get(path).expect("a path"), p.get(path).expect("a path"));
+                let (a, b) = (
+                    back.get(path).expect("a path"),
+                    p.get(path).expect("a path"),
+                );
                 assert!(common::close(a, b), "{path}: {a} {b}");
             }
             let ho = dffp::scenario::builtin("HO").expect("HO is built in");

@@ -15,7 +15,8 @@ fuzz_target!(|data: &[u8]| {
             assert!(all.clone().all(|v| v.is_finite()));
             assert!(o.yaw.is_finite() && (0.0..std::f64::consts::TAU).contains(&o.yaw));
             // The speed cap is the line's `params.max_speed`, 10 m/s by default.
-            let v: serde_json::Value = serde_json::from_str(line).expect("a line that steps is JSON");
+            let v: serde_json::Value =
+                serde_json::from_str(line).expect("a line that steps is JSON");
             let cap = v["params"]["max_speed"].as_f64().unwrap_or(10.0);
             let speed = o.command.iter().map(|v| v * v).sum::<f64>().sqrt();
             assert!(speed <= cap * (1.0 + 1e-12), "{speed} > {cap}");
