@@ -2,11 +2,13 @@
 //! number it prints comes from `dffp::sim` and `dffp::experiments`.
 
 use clap::{Parser, Subcommand};
+use dffp::experiments::shard::{merge, run_shard, Shard};
 use dffp::experiments::sweep::{self, SweepGrid, SweepResult};
 use dffp::experiments::{self, compare, tables, text};
 use dffp::request::{resolve_run, Resolved};
+use dffp::scenario::random::{self, Area};
 use dffp::scenario::source::{is_file_name, parse_seed, ScenarioSource};
-use dffp::scenario::{self, random};
+use dffp::scenario::{self};
 use dffp::sim;
 use dffp::{Error, Params, Protocol, Result, Scenario, World};
 use std::io::{self, BufRead, Write};
@@ -41,6 +43,27 @@ struct Common {
     ardusim: bool,
 }
 
+/// What `--scenario random` takes besides the seed.
+#[derive(clap::Args)]
+struct RandomArgs {
+    /// Drones, for `random`.
+    #[arg(long)]
+    drones: Option<usize>,
+    /// Where `random` starts its drones: `ardusim` (its 784 m x 1390 m area, table 5.2's set-up)
+    /// or `auto` (an area that keeps table 5.2's 50-drone density, about 45.9 per km², at any N).
+    #[arg(long)]
+    area: Option<String>,
+    /// As `--area auto`, at this many drones per km².
+    #[arg(long, conflicts_with = "area")]
+    density: Option<f64>,
+}
+
+impl RandomArgs {
+    fn area(&self) -> Result<Option<Area>> {
+        Area::of(self.area.as_deref(), self.density)
+    }
+}
+
 #[derive(Subcommand)]
 enum Cmd {
     /// List the built-in scenarios.
@@ -53,9 +76,8 @@ enum Cmd {
     Show {
         /// A built-in name, `random`, or a .kml file.
         scenario: String,
-        /// Drones, for `random`.
-        #[arg(long)]
-        drones: Option<usize>,
+        #[command(flatten)]
+        random: RandomArgs,
         /// Seed, for `random` (0 to 2^53 - 1).
         #[arg(long, default_value = "5")]
         seed: String,
@@ -70,9 +92,8 @@ enum Cmd {
         /// none, ffp, dffp, sdffp (our safe variant) or orca (the velocity-obstacle reference).
         #[arg(long, default_value = "dffp")]
         protocol: String,
-        /// Drones, for `--scenario random`.
-        #[arg(long)]
-        drones: Option<usize>,
+        #[command(flatten)]
+        random: RandomArgs,
         #[command(flatten)]
         common: Common,
     },
@@ -125,6 +146,20 @@ enum Cmd {
         /// Rows to print (text mode).
         #[arg(long, default_value_t = 10)]
         top: usize,
+        /// The grid, a JSON file with the four arrays fr_dist, alpha, dir_factor, dir_ratio
+        /// (table 4.1's when absent).
+        #[arg(long, value_name = "FILE")]
+        grid: Option<String>,
+        /// Fly only the K-th of N slices (1 <= K <= N) and print it as JSON for `dffp merge`.
+        #[arg(long, value_name = "K/N")]
+        shard: Option<String>,
+    },
+    /// Merge the outputs of `dffp sweep --shard K/N --json` (all N of them) into what the
+    /// unsharded `dffp sweep --json` prints.
+    Merge {
+        /// The shard files, in any order.
+        #[arg(required = true)]
+        files: Vec<String>,
     },
     /// One control step per JSON line on stdin, one JSON line out (see the README).
     Step,
@@ -136,9 +171,8 @@ enum Cmd {
         /// none, ffp or dffp.
         #[arg(long, default_value = "dffp")]
         protocol: String,
-        /// Drones, for `--scenario random`.
-        #[arg(long)]
-        drones: Option<usize>,
+        #[command(flatten)]
+        random: RandomArgs,
         /// Simulated time, s (rounded to the 0.02 s physics step), flown unattended.
         #[arg(long)]
         time: f64,
@@ -148,7 +182,7 @@ enum Cmd {
         #[command(flatten)]
         common: Common,
     },
-    /// Speed: steps per second and real-time factor for 2 to 1000 drones, and the sweep's time.
+    /// Speed: steps per second and real-time factor for 2 to 10,000 drones, and the sweep's time.
     Bench {
         /// Print JSON.
         #[arg(long)]
@@ -196,8 +230,8 @@ fn source(spec: &str) -> Result<ScenarioSource> {
     }
 }
 
-fn load_scenario(spec: &str, drones: Option<usize>, seed: u64) -> Result<Scenario> {
-    scenario::resolve(&source(spec)?, drones, seed)
+fn load_scenario(spec: &str, random: &RandomArgs, seed: u64) -> Result<Scenario> {
+    scenario::resolve(&source(spec)?, random.drones, random.area()?, seed)
 }
 
 fn json<T: serde::Serialize>(v: &T) -> String {
@@ -205,19 +239,20 @@ fn json<T: serde::Serialize>(v: &T) -> String {
 }
 
 /// A run's inputs from the command line, resolved by the core as `dffp.run` resolves them.
-fn resolve(spec: &str, protocol: &str, drones: Option<usize>, c: &Common) -> Result<Resolved> {
+fn resolve(spec: &str, protocol: &str, random: &RandomArgs, c: &Common) -> Result<Resolved> {
     let seed = parse_seed(&c.seed)?;
     resolve_run(
         &source(spec)?,
         protocol,
         Some(params_with(&c.params, c.ardusim)?),
         Some(seed),
-        drones,
+        random.drones,
+        random.area()?,
     )
 }
 
-fn cmd_run(spec: &str, protocol: &str, drones: Option<usize>, c: &Common) -> Result<()> {
-    let r = resolve(spec, protocol, drones, c)?;
+fn cmd_run(spec: &str, protocol: &str, random: &RandomArgs, c: &Common) -> Result<()> {
+    let r = resolve(spec, protocol, random, c)?;
     let report = sim::run(&r.scenario, r.protocol, &r.params, r.seed)?;
     out(&if c.json {
         json(&report)
@@ -307,16 +342,19 @@ fn cmd_compare(
     Ok(())
 }
 
-/// The table 4.1 sweep on every core, timed.
-fn run_sweep(params: &Params, seed: u64) -> Result<SweepResult> {
+/// A sweep of `grid` on every core, timed.
+fn run_sweep(grid: &SweepGrid, params: &Params, seed: u64) -> Result<SweepResult> {
     let t0 = Instant::now();
-    let rows = sweep::sweep(
-        &SweepGrid::default(),
-        params,
-        seed,
-        sweep::default_threads(),
-    )?;
+    let rows = sweep::sweep(grid, params, seed, sweep::default_threads())?;
     Ok(SweepResult::from_rows(rows, t0.elapsed().as_secs_f64()))
+}
+
+/// `--grid FILE`, or table 4.1's grid.
+fn load_grid(path: &Option<String>) -> Result<SweepGrid> {
+    match path {
+        None => Ok(SweepGrid::default()),
+        Some(p) => dffp::error::parse_json(&read_file(p)?).map_err(|e| e.context(p)),
+    }
 }
 
 fn sweep_csv(result: &SweepResult) -> String {
@@ -343,10 +381,28 @@ fn sweep_csv(result: &SweepResult) -> String {
     text
 }
 
-fn cmd_sweep(c: &Common, csv: &Option<String>, top: usize) -> Result<()> {
+fn cmd_sweep(
+    c: &Common,
+    csv: &Option<String>,
+    top: usize,
+    grid: &Option<String>,
+    shard: &Option<String>,
+) -> Result<()> {
     let seed = parse_seed(&c.seed)?;
     let params = params_with(&c.params, c.ardusim)?;
-    let result = run_sweep(&params, seed)?;
+    let grid = load_grid(grid)?;
+    if let Some(k_of_n) = shard {
+        let shard = Shard::parse(k_of_n)?;
+        out(&run_shard(
+            &grid,
+            &params,
+            seed,
+            shard,
+            sweep::default_threads(),
+        )?);
+        return Ok(());
+    }
+    let result = run_sweep(&grid, &params, seed)?;
     if let Some(path) = csv {
         std::fs::write(path, sweep_csv(&result))
             .map_err(|e| Error::new(format!("{path}: cannot write ({e})")))?;
@@ -362,12 +418,12 @@ fn cmd_sweep(c: &Common, csv: &Option<String>, top: usize) -> Result<()> {
 fn cmd_inspect(
     spec: &str,
     protocol: &str,
-    drones: Option<usize>,
+    random: &RandomArgs,
     time: f64,
     drone: &str,
     c: &Common,
 ) -> Result<()> {
-    let r = resolve(spec, protocol, drones, c)?;
+    let r = resolve(spec, protocol, random, c)?;
     let got = sim::inspect::inspect_at(&r.scenario, r.protocol, &r.params, r.seed, time, drone)?;
     out(&match (&got, c.json) {
         (_, true) => json(&got),
@@ -413,12 +469,25 @@ fn cmd_step() -> Result<()> {
 #[derive(serde::Serialize)]
 struct BenchRow {
     drones: usize,
+    area: String,
     simulated_s: f64,
     wall_s: f64,
     steps_per_s: f64,
     drone_steps_per_s: f64,
     real_time_factor: f64,
 }
+
+/// The bench's random missions: table 5.2's set-up (ArduSim's area, denser with N) up to 1,000
+/// drones, then 1,000 and 10,000 at the 50-drone density, where large N means something.
+const BENCH_SIZES: [(usize, Area); 7] = [
+    (2, Area::Ardusim),
+    (10, Area::Ardusim),
+    (50, Area::Ardusim),
+    (200, Area::Ardusim),
+    (1000, Area::Ardusim),
+    (1000, Area::Auto),
+    (10_000, Area::Auto),
+];
 
 fn cmd_bench(as_json: bool, seconds: f64) -> Result<()> {
     if !(seconds.is_finite() && seconds > 0.0 && seconds <= 3600.0) {
@@ -429,28 +498,25 @@ fn cmd_bench(as_json: bool, seconds: f64) -> Result<()> {
     }
     let params = Params::default();
     let mut rows = Vec::new();
-    for n in [2usize, 10, 50, 200, 1000] {
-        let s = random::generate(n, random::DEFAULT_SEED)?;
+    for (n, area) in BENCH_SIZES {
+        let s = random::generate_in(n, random::DEFAULT_SEED, area)?;
         let mut w = World::new(&s, Protocol::Dffp, &params, random::DEFAULT_SEED)?;
         let ticks = (seconds / params.drone.physics_dt_s).round() as u64;
         let t0 = Instant::now();
-        let mut done = 0;
-        while done < ticks {
-            w.step();
-            done += 1;
-        }
+        w.advance(ticks);
         let wall = t0.elapsed().as_secs_f64().max(1e-9);
         let sim_s = w.time_s();
         rows.push(BenchRow {
             drones: n,
+            area: area.to_string(),
             simulated_s: sim_s,
             wall_s: wall,
-            steps_per_s: done as f64 / wall,
-            drone_steps_per_s: (done as f64 * n as f64) / wall,
+            steps_per_s: ticks as f64 / wall,
+            drone_steps_per_s: (ticks as f64 * n as f64) / wall,
             real_time_factor: sim_s / wall,
         });
     }
-    let sweep_wall = run_sweep(&params, random::DEFAULT_SEED)?.wall_time_s;
+    let sweep_wall = run_sweep(&SweepGrid::default(), &params, random::DEFAULT_SEED)?.wall_time_s;
     if as_json {
         out(&json(
             &serde_json::json!({ "random_dffp": rows, "sweep_missions": 324, "sweep_wall_s": sweep_wall }),
@@ -461,15 +527,16 @@ fn cmd_bench(as_json: bool, seconds: f64) -> Result<()> {
         "D-FFP random missions, {seconds} simulated s each, physics step {} s:",
         params.drone.physics_dt_s
     ));
-    out("drones   wall s   steps/s   drone-steps/s   real-time factor");
+    out("drones  area       wall s   steps/s   drone-steps/s   real-time factor");
     for r in &rows {
         out(&format!(
-            "{:>6} {:>8.3} {:>9.0} {:>15.0} {:>17.1}x",
-            r.drones, r.wall_s, r.steps_per_s, r.drone_steps_per_s, r.real_time_factor
+            "{:>6}  {:<8} {:>8.3} {:>9.0} {:>15.0} {:>17.1}x",
+            r.drones, r.area, r.wall_s, r.steps_per_s, r.drone_steps_per_s, r.real_time_factor
         ));
     }
     out(&format!(
-        "Sweep (324 missions): {sweep_wall:.2} s wall time."
+        "Sweep (324 missions): {sweep_wall:.2} s wall time. Area auto: {:.1} drones per km², table 5.2's 50-drone case.",
+        random::auto_density_per_km2()
     ));
     Ok(())
 }
@@ -525,10 +592,10 @@ pub fn main() -> ExitCode {
         Cmd::Scenarios { json } => cmd_scenarios(*json),
         Cmd::Show {
             scenario,
-            drones,
+            random,
             seed,
         } => parse_seed(seed)
-            .and_then(|seed| load_scenario(scenario, *drones, seed))
+            .and_then(|seed| load_scenario(scenario, random, seed))
             .map(|s| out(&s.to_json_pretty())),
         Cmd::Params => {
             out(&Params::default().to_json_pretty());
@@ -537,9 +604,9 @@ pub fn main() -> ExitCode {
         Cmd::Run {
             scenario,
             protocol,
-            drones,
+            random,
             common,
-        } => cmd_run(scenario, protocol, *drones, common),
+        } => cmd_run(scenario, protocol, random, common),
         Cmd::Table { common, protocols } => cmd_table(common, protocols),
         Cmd::Random { common, protocols } => cmd_random(common, protocols),
         Cmd::Compare {
@@ -550,16 +617,28 @@ pub fn main() -> ExitCode {
             ardusim,
             json,
         } => cmd_compare(protocols, scenarios, *seeds, params, *ardusim, *json),
-        Cmd::Sweep { common, csv, top } => cmd_sweep(common, csv, *top),
+        Cmd::Sweep {
+            common,
+            csv,
+            top,
+            grid,
+            shard,
+        } => cmd_sweep(common, csv, *top, grid, shard),
+        Cmd::Merge { files } => files
+            .iter()
+            .map(|f| Ok((f.clone(), read_file(f)?)))
+            .collect::<Result<Vec<_>>>()
+            .and_then(|texts| merge(&texts))
+            .map(|m| out(&m)),
         Cmd::Step => cmd_step(),
         Cmd::Inspect {
             scenario,
             protocol,
-            drones,
+            random,
             time,
             drone,
             common,
-        } => cmd_inspect(scenario, protocol, *drones, *time, drone, common),
+        } => cmd_inspect(scenario, protocol, random, *time, drone, common),
         Cmd::Bench { json, seconds } => cmd_bench(*json, *seconds),
     };
     match r {

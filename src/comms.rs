@@ -6,7 +6,7 @@
 //! of (sender, receiver, beacon number). That keeps 1000 drones at O(N) memory.
 
 use crate::params::Params;
-use crate::rng::{gaussian_pair, uniform, Purpose, Streams};
+use crate::rng::{gaussian, gaussian_pair, uniform, Purpose, Streams};
 use glam::DVec3;
 use std::collections::VecDeque;
 
@@ -29,6 +29,9 @@ pub struct Beacon {
 #[derive(Debug, Clone)]
 pub struct Channel {
     histories: Vec<VecDeque<Beacon>>,
+    /// Each sender's newest beacon, side by side: without latency it is the newest delivered,
+    /// read here without touching the sender's history (one cache line, not two).
+    last: Vec<Option<Beacon>>,
     next_seq: Vec<u64>,
     noise: Streams,
     loss_streams: Streams,
@@ -59,6 +62,7 @@ impl Channel {
     pub fn new(n: usize, p: &Params, seed: u64) -> Self {
         Channel {
             histories: vec![VecDeque::new(); n],
+            last: vec![None; n],
             next_seq: vec![0; n],
             noise: Streams::new(seed, Purpose::Noise),
             loss_streams: Streams::new(seed, Purpose::Loss),
@@ -86,11 +90,17 @@ impl Channel {
         self.loss > 0.0
     }
 
-    /// Broadcasts `sender`'s state at `tick`, adding Gaussian noise to each coordinate.
-    pub fn send(&mut self, sender: usize, tick: u64, pos: DVec3, heading: f64, landed: bool) {
-        let Some(next) = self.next_seq.get_mut(sender) else {
-            return;
-        };
+    /// Broadcasts `sender`'s state at `tick`, adding Gaussian noise to each coordinate; returns
+    /// the beaconed position (`None` for a sender that does not exist).
+    pub fn send(
+        &mut self,
+        sender: usize,
+        tick: u64,
+        pos: DVec3,
+        heading: f64,
+        landed: bool,
+    ) -> Option<DVec3> {
+        let next = self.next_seq.get_mut(sender)?;
         let seq = *next;
         *next += 1;
         let pos = if self.sigma > 0.0 {
@@ -99,38 +109,33 @@ impl Channel {
             pos
         };
         let pos = crate::sim::ardusim::quantize(pos, self.quantum);
-        let Some(h) = self.histories.get_mut(sender) else {
-            return;
-        };
-        h.push_back(Beacon {
+        let h = self.histories.get_mut(sender)?;
+        let b = Beacon {
             seq,
             sent_tick: tick,
             pos,
             heading,
             landed,
-        });
-        // Drop what no receiver can use any more, nor the step inspector rebuild (it looks back
-        // at most `replay_ticks` to a drone's last control step).
-        while let Some(front) = h.front() {
-            let arrival = front.sent_tick + self.latency_ticks;
-            let keep = self.timeout_ticks + self.replay_ticks;
-            if h.len() > 1 && arrival <= tick && tick - arrival > keep {
-                h.pop_front();
-            } else {
-                break;
-            }
+        };
+        h.push_back(b);
+        if let Some(last) = self.last.get_mut(sender) {
+            *last = Some(b);
         }
+        // Kept one control period past the timeout, for the step inspector's rebuild.
+        let keep = self.timeout_ticks + self.replay_ticks;
+        drop_used(h, tick, self.latency_ticks, keep);
+        Some(pos)
     }
 
     /// The noise added to beacon `seq` of `sender`, m: a keyed draw, so it can be drawn again
     /// (the step inspector shows it) and it does not depend on what else was drawn.
-    pub fn noise_of(&mut self, sender: usize, seq: u64) -> DVec3 {
+    pub fn noise_of(&self, sender: usize, seq: u64) -> DVec3 {
         if self.sigma <= 0.0 {
             return DVec3::ZERO;
         }
-        let rng = self.noise.at(sender as u64, seq);
-        let (a, b) = gaussian_pair(rng);
-        let (c, _) = gaussian_pair(rng);
+        let mut rng = self.noise.at(sender as u64, seq);
+        let (a, b) = gaussian_pair(&mut rng);
+        let c = gaussian(&mut rng);
         DVec3::new(a, b, c) * self.sigma
     }
 
@@ -151,6 +156,20 @@ impl Channel {
     }
 }
 
+/// Drops what no receiver can use any more: the oldest beacons of a history that have arrived
+/// and timed out at `tick`, keeping at least the newest. At every send, so that a look-up at an
+/// earlier tick (the velocity estimates' "a window ago") finds what it always found.
+fn drop_used(h: &mut VecDeque<Beacon>, tick: u64, latency_ticks: u64, timeout_ticks: u64) {
+    while let Some(front) = h.front() {
+        let arrival = front.sent_tick + latency_ticks;
+        if h.len() > 1 && arrival <= tick && tick - arrival > timeout_ticks {
+            h.pop_front();
+        } else {
+            break;
+        }
+    }
+}
+
 /// Whether beacon `b` is usable at `tick`: `Some(true)` if it has arrived and is not timed out,
 /// `Some(false)` if still on its way, `None` if timed out (and so is every older one).
 fn usable(b: &Beacon, tick: u64, latency_ticks: u64, timeout_ticks: u64) -> Option<bool> {
@@ -168,6 +187,16 @@ impl Channel {
     /// The newest beacon of `sender` that has arrived anywhere by `tick` and is not timed out;
     /// what every receiver hears when nothing is lost.
     pub fn newest_delivered(&self, sender: usize, tick: u64) -> Option<&Beacon> {
+        if self.latency_ticks == 0 {
+            // Every beacon arrives at once: the newest sent, unless it (and so all) timed out;
+            // only a look-up at an earlier tick than it was sent needs the history.
+            let b = self.last.get(sender)?.as_ref()?;
+            match self.usable(b, tick) {
+                Some(true) => return Some(b),
+                None => return None,
+                Some(false) => {}
+            }
+        }
         for b in self.history(sender).iter().rev() {
             match self.usable(b, tick) {
                 Some(true) => return Some(b),
@@ -176,6 +205,14 @@ impl Channel {
             }
         }
         None
+    }
+
+    /// The beacons of `sender` sent but not yet arrived at `tick` (with latency), newest first.
+    pub fn in_flight(&self, sender: usize, tick: u64) -> impl Iterator<Item = &Beacon> {
+        self.history(sender)
+            .iter()
+            .rev()
+            .take_while(move |b| self.usable(b, tick) == Some(false))
     }
 
     /// How far any beacon `receiver` might be holding from `sender` lies from the newest delivered
@@ -200,7 +237,7 @@ impl Channel {
 
     /// The beacon of `sender` that `receiver` holds at `tick`: the newest that arrived, was not
     /// lost on the way to this receiver, and is younger than the timeout.
-    pub fn heard(&mut self, receiver: usize, sender: usize, tick: u64) -> Option<Beacon> {
+    pub fn heard(&self, receiver: usize, sender: usize, tick: u64) -> Option<Beacon> {
         if !self.lossy() {
             return self.newest_delivered(sender, tick).copied();
         }
@@ -209,7 +246,7 @@ impl Channel {
         for b in history.iter().rev() {
             match usable(b, tick, self.latency_ticks, self.timeout_ticks) {
                 Some(true) => {
-                    if uniform(self.loss_streams.at(stream, b.seq)) >= self.loss {
+                    if uniform(&mut self.loss_streams.at(stream, b.seq)) >= self.loss {
                         return Some(*b);
                     }
                 }
@@ -286,5 +323,51 @@ mod tests {
         }
         let sigma = (sq / 3000.0).sqrt();
         assert!((sigma - 0.5).abs() < 0.03, "{sigma}");
+    }
+
+    #[test]
+    fn the_newest_beacon_side_by_side_is_the_history_s() {
+        // Look-ups at this tick and at earlier ones (the velocity estimates look a window back),
+        // with latency and timeout changing mid-run: the side-by-side newest beacon gives what
+        // a scan of the history gives.
+        let mut p = quiet();
+        let mut c = Channel::new(3, &p, 4);
+        let mut s = 99u64;
+        let mut next = |m: u64| {
+            s = s
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (s >> 33) % m
+        };
+        let mut sent = 0;
+        for tick in 0..20_000u64 {
+            for sender in 0..3 {
+                if next(4) == 0 {
+                    c.send(sender, tick, DVec3::splat(tick as f64), 0.0, false);
+                    sent += 1;
+                }
+                for back in [0, 1, 37, 260] {
+                    let t = tick.saturating_sub(back);
+                    let (lat, out) = (c.latency_ticks, c.timeout_ticks);
+                    let scan =
+                        c.history(sender)
+                            .iter()
+                            .rev()
+                            .find_map(|b| match usable(b, t, lat, out) {
+                                Some(true) => Some(Some(*b)),
+                                Some(false) => None,
+                                None => Some(None),
+                            });
+                    assert_eq!(c.newest_delivered(sender, t).copied(), scan.flatten());
+                    assert_eq!(c.heard(0, sender, t), scan.flatten());
+                }
+            }
+            if next(500) == 0 {
+                p.comms.latency_s = [0.0, 0.0, 0.1, 1.0][next(4) as usize];
+                p.comms.timeout_s = [0.5, 2.0, 5.0, 9.0][next(4) as usize];
+                c.set_params(&p);
+            }
+        }
+        assert!(sent > 10_000);
     }
 }

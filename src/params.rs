@@ -198,6 +198,11 @@ pub struct MetricsParams {
     /// How often conflicts are detected, s: a multiple of the physics step. 1 s, BlueSky's
     /// `asas_dt`; the prediction looks 30 s ahead, so a finer interval changes little but costs.
     pub conflict_interval_s: f64,
+    /// A drone that gets no closer to its waypoint for this long is stalled, s. 30 s: six beacon
+    /// timeouts; long enough that no D-FFP manoeuvre of table 5.1 counts (the longest overhead
+    /// is 14 s), short enough that FFP's head-on stand-off (the two drones held face to face
+    /// for 44 s until the noise tips them aside) does.
+    pub stall_s: f64,
 }
 
 impl Default for MetricsParams {
@@ -206,6 +211,7 @@ impl Default for MetricsParams {
             collision_distance_m: 10.0,
             lookahead_s: 30.0,
             conflict_interval_s: 1.0,
+            stall_s: 30.0,
         }
     }
 }
@@ -213,6 +219,9 @@ impl Default for MetricsParams {
 pub mod read;
 mod research;
 pub use research::{ArduSimParams, OrcaParams, SdffpParams};
+
+/// The longest control or beacon period accepted, s.
+pub const MAX_PERIOD_S: f64 = 60.0;
 
 /// Integer number of physics steps in `period`, or an error naming `field`.
 fn ticks_of(field: &str, period: f64, dt: f64) -> Result<u64> {
@@ -276,6 +285,8 @@ impl Params {
         non_negative("control.t_dist", c.t_dist)?;
         non_negative("control.repulsion_gain", c.repulsion_gain)?;
         positive("control.waypoint_radius", c.waypoint_radius)?;
+        // A minute at most: a drone that decides (or beacons) less often flies blind.
+        in_range("control.period_s", c.period_s, 0.0, MAX_PERIOD_S)?;
         positive("control.period_s", c.period_s)?;
         let m = &self.drone;
         positive("drone.accel_h", m.accel_h)?;
@@ -285,6 +296,12 @@ impl Params {
         positive("drone.yaw_rate_deg_s", m.yaw_rate_deg_s)?;
         in_range("drone.physics_dt_s", m.physics_dt_s, 0.001, 0.1)?;
         let k = &self.comms;
+        in_range(
+            "comms.beacon_period_s",
+            k.beacon_period_s,
+            0.0,
+            MAX_PERIOD_S,
+        )?;
         positive("comms.beacon_period_s", k.beacon_period_s)?;
         positive("comms.timeout_s", k.timeout_s)?;
         in_range("comms.loss", k.loss, 0.0, 1.0)?;
@@ -300,6 +317,12 @@ impl Params {
             self.metrics.conflict_interval_s,
         )?;
         self.validate_research()?;
+        in_range(
+            "metrics.stall_s",
+            self.metrics.stall_s,
+            m.physics_dt_s,
+            86_400.0,
+        )?;
         ticks_of("control.period_s", c.period_s, m.physics_dt_s)?;
         ticks_of(
             "metrics.conflict_interval_s",
@@ -318,6 +341,13 @@ impl Params {
     /// Physics steps per beacon period (validated: at least 1).
     pub fn beacon_ticks(&self) -> u64 {
         ticks_of("", self.comms.beacon_period_s, self.drone.physics_dt_s).unwrap_or(1)
+    }
+
+    /// `metrics.stall_s` in whole physics steps (rounded; at least 1).
+    pub fn stall_ticks(&self) -> u64 {
+        (self.metrics.stall_s / self.drone.physics_dt_s)
+            .round()
+            .max(1.0) as u64
     }
 
     /// Latency in whole physics steps (rounded to the nearest step).
@@ -368,6 +398,7 @@ impl Params {
             "metrics.collision_distance_m" => &mut self.metrics.collision_distance_m,
             "metrics.lookahead_s" => &mut self.metrics.lookahead_s,
             "metrics.conflict_interval_s" => &mut self.metrics.conflict_interval_s,
+            "metrics.stall_s" => &mut self.metrics.stall_s,
             // Our additions (src/params/research.rs).
             "sdffp.core_m" => &mut self.sdffp.core_m,
             "sdffp.reaction_s" => &mut self.sdffp.reaction_s,
@@ -580,7 +611,7 @@ mod tests {
         let p = Params::default();
         let mut all = Vec::new();
         leaves("", &serde_json::to_value(&p).unwrap(), &mut all);
-        assert!(all.len() >= 27);
+        assert!(all.len() >= 28);
         for (path, value) in all {
             assert_eq!(p.get(&path).unwrap(), value, "{path}");
         }

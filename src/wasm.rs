@@ -14,6 +14,7 @@ use crate::protocol::explain::law_curves;
 use crate::request::{parse_request, resolve_run};
 use crate::scenario::builtin::catalog;
 use crate::scenario::kml::Placemark;
+use crate::scenario::random::Area;
 use crate::scenario::source::{
     from_json_file, from_kml_placemarks, resolve, seed_from_f64, ScenarioSource,
 };
@@ -22,6 +23,7 @@ use crate::sim::timeline::Timeline;
 use crate::sim::{baseline, Baseline};
 use serde::de::DeserializeOwned;
 use serde::Serialize;
+use std::sync::atomic::{AtomicBool, Ordering};
 use wasm_bindgen::prelude::*;
 
 fn js_err(e: Error) -> JsError {
@@ -71,6 +73,23 @@ fn start() {
     }));
 }
 
+/// Armed by [`arm_trap`]: the next `Sim.step` traps.
+static TRAP: AtomicBool = AtomicBool::new(false);
+
+/// For the end-to-end test of the crash screen only (not part of the API): the next call to
+/// `Sim.step` panics, which aborts into a WebAssembly trap as any panic in the core would.
+#[doc(hidden)]
+#[wasm_bindgen(js_name = __armTrap)]
+pub fn arm_trap() {
+    TRAP.store(true, Ordering::Relaxed);
+}
+
+#[allow(clippy::panic)]
+#[cold]
+fn trap() -> ! {
+    panic!("the test trap (__armTrap) went off")
+}
+
 #[wasm_bindgen]
 pub fn version() -> String {
     crate::VERSION.to_string()
@@ -82,17 +101,22 @@ pub fn scenarios() -> JsValue {
     to_js(&catalog())
 }
 
-/// A scenario object: a built-in name, or `random` with `drones` and `seed` (as the CLI resolves it).
+/// A scenario object: a built-in name, or `random` with `drones`, `seed` and `area` (`"ardusim"`
+/// or `"auto"`) or `density` (drones per km²), resolved as the CLI resolves it.
 #[wasm_bindgen(js_name = getScenario)]
 pub fn get_scenario(
     name: &str,
     drones: Option<u32>,
     seed: Option<f64>,
+    area: Option<String>,
+    density: Option<f64>,
 ) -> Result<JsValue, JsError> {
     let seed = seed_from(seed)?.unwrap_or(crate::scenario::random::DEFAULT_SEED);
+    let area = Area::of(area.as_deref(), density).map_err(js_err)?;
     let s = resolve(
         &ScenarioSource::Name(name.to_string()),
         drones.map(|d| d as usize),
+        area,
         seed,
     )
     .map_err(js_err)?;
@@ -234,7 +258,7 @@ impl Sim {
         let params = params_from(params)?;
         let seed = seed_from(Some(seed))?;
         let drones = drones.map(|d| d as usize);
-        let r = resolve_run(&source, protocol, Some(params), seed, drones).map_err(js_err)?;
+        let r = resolve_run(&source, protocol, Some(params), seed, drones, None).map_err(js_err)?;
         let run = Timeline::new(&r.scenario, r.protocol, &r.params, r.seed).map_err(js_err)?;
         let mut sim = Sim {
             run,
@@ -246,6 +270,9 @@ impl Sim {
 
     /// Advances `n` physics steps (0.02 s each by default), stopping at the end of the run.
     pub fn step(&mut self, n: u32) {
+        if TRAP.swap(false, Ordering::Relaxed) {
+            trap();
+        }
         for _ in 0..n {
             if self.run.world().done() {
                 break;

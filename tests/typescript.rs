@@ -11,6 +11,7 @@
 )]
 
 use dffp::experiments::sweep::{Setting, SweepGrid, SweepResult, SweepRow};
+use dffp::metrics::stalls::Ended;
 use dffp::params::{
     ArduSimParams, CommsParams, ControlParams, DffpParams, DroneParams, FfpParams, MetricsParams,
     OrcaParams, ParamInfo, Params, SdffpParams,
@@ -20,7 +21,7 @@ use dffp::protocol::VirtualLimits;
 use dffp::scenario::builtin::ScenarioInfo;
 use dffp::scenario::{DroneSpec, Scenario};
 use dffp::sim::inspect::{HeardBeacon, Inspection};
-use dffp::sim::{frame, Baseline, DroneReport, RunReport, Status};
+use dffp::sim::{frame, Baseline, DroneReport, RunReport, StallReport, Status};
 use dffp::step::{OtherInput, SelfInput, StepInput, StepOutput};
 use std::path::Path;
 use ts_rs::{Config, TS};
@@ -60,6 +61,8 @@ fn generated() -> String {
         decl::<RunReport>(&cfg),
         decl::<DroneReport>(&cfg),
         decl::<Baseline>(&cfg),
+        decl::<StallReport>(&cfg),
+        decl::<Ended>(&cfg),
         decl::<Setting>(&cfg),
         decl::<SweepGrid>(&cfg),
         decl::<SweepRow>(&cfg),

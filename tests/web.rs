@@ -10,7 +10,7 @@
 )]
 
 use dffp::sim::frame::STRIDE;
-use dffp::wasm::{get_scenario, run, scenario_from_placemarks, Sim};
+use dffp::wasm::{baseline_js, get_scenario, run, scenario_from_placemarks, Sim};
 use wasm_bindgen::JsValue;
 use wasm_bindgen_test::*;
 
@@ -30,7 +30,7 @@ fn every_scenario_loads_steps_and_reads_back() {
     let stride = STRIDE;
     for name in ["CR90", "SD45", "OD45", "HO", "TO", "3D"] {
         for protocol in ["ffp", "dffp"] {
-            let scenario = get_scenario(name, None, None).unwrap();
+            let scenario = get_scenario(name, None, None, None, None).unwrap();
             let n = js_sys::Array::from(&get(&scenario, "drones")).length() as usize;
             let mut sim = Sim::new(scenario, protocol, JsValue::UNDEFINED, 5.0, None).unwrap();
             let before = sim.state();
@@ -126,7 +126,7 @@ fn bad_input_throws_the_core_message() {
             assert!(m.contains("unknown field `sneed`"), "{m}");
         }
     }
-    let e = get_scenario("random", Some(0), None).unwrap_err();
+    let e = get_scenario("random", Some(0), None, None, None).unwrap_err();
     assert!(message(e).contains("at least 1 drone"));
     // Seeds are checked as the command line checks them, not cast.
     for bad in [f64::NAN, -1.0, 2.5] {
@@ -143,7 +143,7 @@ fn bad_input_throws_the_core_message() {
             "{bad}"
         );
     }
-    let e = get_scenario("HO", Some(3), None).unwrap_err();
+    let e = get_scenario("HO", Some(3), None, None, None).unwrap_err();
     assert_eq!(
         message(e),
         "drones: only applies to the scenario \"random\""
@@ -179,4 +179,27 @@ fn placemarks_import_like_the_command_line() {
         message(e),
         "x/mine.kml: no Placemark with a LineString in the KML"
     );
+}
+
+#[wasm_bindgen_test]
+fn a_run_and_a_stepped_sim_agree() {
+    // The same lossy, delayed random run two ways in the browser: `dffp.run` (the request
+    // parsed as JSON) and a live Sim stepped to its end with the baseline from a worker's call.
+    let params = r#"{"comms": {"loss": 0.2, "latency_s": 0.2}, "metrics": {"stall_s": 15}}"#;
+    let req = format!(
+        r#"{{"scenario": "random", "drones": 20, "seed": 3, "protocol": "ffp", "params": {params}}}"#
+    );
+    let one = run(js_sys::JSON::parse(&req).unwrap()).unwrap();
+    let scenario = get_scenario("random", Some(20), Some(3.0), None, None).unwrap();
+    let p = || js_sys::JSON::parse(params).unwrap();
+    let base = baseline_js(scenario.clone(), p(), 3.0).unwrap();
+    let field = |k: &str| js_sys::Reflect::get(&base, &k.into()).unwrap().as_f64();
+    let mut sim = Sim::new(scenario, "ffp", p(), 3.0, None).unwrap();
+    while !sim.done() {
+        sim.step(1000);
+    }
+    let two = sim.report(field("time_s"), field("conflicts"));
+    let text = |v: &JsValue| String::from(js_sys::JSON::stringify(v).unwrap());
+    assert_eq!(text(&one), text(&two));
+    assert!(text(&one).contains("\"ended\":"), "{}", text(&one));
 }

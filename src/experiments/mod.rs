@@ -6,9 +6,13 @@
 //! - [`text`]: the tables as the command line prints them.
 //! - [`compare`]: beyond the thesis, every protocol on the canonical and hard cases and random
 //!   missions over many seeds, with the field's metrics (native only).
+//! - `shard`: a sweep split over machines and merged back (native only).
 
 #[cfg(not(target_arch = "wasm32"))]
 pub mod compare;
+
+#[cfg(not(target_arch = "wasm32"))]
+pub mod shard;
 pub mod sweep;
 pub mod tables;
 pub mod text;

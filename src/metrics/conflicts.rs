@@ -286,7 +286,7 @@ mod tests {
             .map(|i| {
                 let p = DVec3::new(next() * 3000.0, next() * 3000.0, 40.0 + next() * 10.0);
                 let a = next() * std::f64::consts::TAU;
-                let v = DVec3::new(a.cos(), a.sin(), 0.0) * (next() * 10.0);
+                let v = DVec3::new(libm::cos(a), libm::sin(a), 0.0) * (next() * 10.0);
                 (p, v, i % 13 != 0)
             })
             .collect();

@@ -4,11 +4,13 @@
 //!   possible collisions (pairs closer than the collision distance, each counted once).
 //! - [`los`], [`conflicts`], [`route`]: the field's measures (losses of separation, predicted
 //!   conflicts, IPR and DEP, route efficiency), defined with their references in the README.
+//! - [`stalls`]: drones that make no progress toward their waypoint for `metrics.stall_s`.
 
 pub mod conflicts;
 pub mod los;
 pub mod route;
 pub mod separation;
+pub mod stalls;
 
 pub use conflicts::Conflicts;
 pub use los::Los;

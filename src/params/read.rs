@@ -58,7 +58,12 @@ pub const SECTIONS: &[(&str, &[&str])] = &[
     ),
     (
         "metrics",
-        &["collision_distance_m", "lookahead_s", "conflict_interval_s"],
+        &[
+            "collision_distance_m",
+            "lookahead_s",
+            "conflict_interval_s",
+            "stall_s",
+        ],
     ),
     (
         "sdffp",

@@ -445,7 +445,14 @@ mod tests {
             heading: PI,
             index: 1,
         };
-        let e = explain(Protocol::Dffp, &own, DVec3::new(0.0, 200.0, 40.0), &[o], &Motion::default(), &p);
+        let e = explain(
+            Protocol::Dffp,
+            &own,
+            DVec3::new(0.0, 200.0, 40.0),
+            &[o],
+            &Motion::default(),
+            &p,
+        );
         let t = &e.obstacles[0];
         assert_eq!((t.distance, t.gamma, t.theta_self), (60.0, 1.0, 0.0));
         assert_eq!((t.f1, t.catch), (Some(1.0), Catch::Own));
@@ -456,7 +463,14 @@ mod tests {
         assert_eq!((e.limits_after.floor, e.limits_after.ceiling), (30.0, 50.0));
         assert!((e.lobe_half_width.unwrap() - PI / 12.0).abs() < 1e-15);
         // FFP: the same obstacle is caught by the omnidirectional field.
-        let f = explain(Protocol::Ffp, &own, DVec3::new(0.0, 200.0, 40.0), &[o], &Motion::default(), &p);
+        let f = explain(
+            Protocol::Ffp,
+            &own,
+            DVec3::new(0.0, 200.0, 40.0),
+            &[o],
+            &Motion::default(),
+            &p,
+        );
         assert_eq!(f.obstacles[0].catch, Catch::Omni);
         assert_eq!(f.obstacles[0].f1, None);
     }

@@ -211,7 +211,7 @@ mod tests {
         for d in &s.drones {
             let [a, b] = [d.route[0], d.route[1]];
             assert!((a[0] + b[0]).abs() < 1e-9 && (a[1] + b[1]).abs() < 1e-9);
-            assert!((a[0].hypot(a[1]) - RING_RADIUS_M).abs() < 1e-9);
+            assert!((libm::hypot(a[0], a[1]) - RING_RADIUS_M).abs() < 1e-9);
         }
     }
 

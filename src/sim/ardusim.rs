@@ -63,7 +63,7 @@ impl Telemetry {
     pub(crate) fn sample(&mut self, drones: &[Drone], tick: u64) {
         let n = drones.len();
         for (i, (d, slot)) in drones.iter().zip(&mut self.pos).enumerate() {
-            if Drone::due(phase(i, n, self.ticks), tick, self.ticks) || d.held.is_some() {
+            if tick % self.ticks == phase(i, n, self.ticks) || d.held.is_some() {
                 *slot = d.craft.pos;
             }
         }

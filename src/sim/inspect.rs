@@ -606,7 +606,7 @@ mod tests {
         lossy.comms.loss = 0.4;
         lossy.comms.latency_s = 0.1;
         lossy.dffp.dir_ratio = 0.27;
-        let random = resolve(&ScenarioSource::Name("random".into()), Some(12), 3).unwrap();
+        let random = resolve(&ScenarioSource::Name("random".into()), Some(12), None, 3).unwrap();
         let cases = [
             (builtin("CR90").unwrap(), Params::default()),
             (builtin("HO").unwrap(), Params::default()),
@@ -617,7 +617,12 @@ mod tests {
         let mut checked = 0;
         let mut with_obstacles = 0;
         for (scenario, params) in cases {
-            for protocol in [Protocol::Ffp, Protocol::Dffp, Protocol::Sdffp, Protocol::Orca] {
+            for protocol in [
+                Protocol::Ffp,
+                Protocol::Dffp,
+                Protocol::Sdffp,
+                Protocol::Orca,
+            ] {
                 let mut w = World::new(&scenario, protocol, &params, 5).unwrap();
                 while !w.done() && w.tick() < 6000 {
                     w.step();

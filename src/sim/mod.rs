@@ -25,16 +25,18 @@ pub(crate) mod tracks;
 
 use crate::comms::Channel;
 use crate::error::{Error, Result};
+use crate::metrics::stalls::Stalls;
 use crate::metrics::{Conflicts, Los, Separation};
 use crate::params::Params;
 use crate::protocol::{control_step_with, Motion, Obstacle, Ownship, Protocol};
 use crate::scenario::Scenario;
-use mission::phase;
+use mission::{phase, Schedule};
 use neighbours::BeaconIndex;
 
 pub use mission::{Drone, Status, StepRecord};
 pub use report::{
     baseline, baseline_time, round6, run, run_with_baseline, Baseline, DroneReport, RunReport,
+    StallReport,
 };
 
 /// A running simulation.
@@ -48,7 +50,11 @@ pub struct World {
     drones: Vec<Drone>,
     channel: Channel,
     separation: Separation,
+    stalls: Stalls,
     beacons: BeaconIndex,
+    /// Who beacons and who decides at each tick of their periods.
+    beacon_due: Schedule,
+    control_due: Schedule,
     /// Reused by every control step, so that stepping allocates nothing.
     obstacles: Vec<Obstacle>,
     deciding: Vec<usize>,
@@ -85,7 +91,10 @@ impl World {
             drones,
             channel: Channel::new(n, params, seed),
             separation: Separation::new(n, params.metrics.collision_distance_m),
+            stalls: Stalls::new(n),
             beacons: BeaconIndex::default(),
+            beacon_due: Schedule::default(),
+            control_due: Schedule::default(),
             obstacles: Vec::new(),
             deciding: Vec::new(),
             los: Los::new(n, params.metrics.collision_distance_m),
@@ -100,6 +109,7 @@ impl World {
         w.telemetry = params
             .telemetry_ticks()
             .map(|t| ardusim::Telemetry::new(&w.drones, t));
+        w.schedule();
         w.observe();
         Ok(w)
     }
@@ -164,6 +174,11 @@ impl World {
             .unwrap_or(truth)
     }
 
+    /// The stalls so far (drones without progress toward their waypoint for `metrics.stall_s`).
+    pub fn stalls(&self) -> &Stalls {
+        &self.stalls
+    }
+
     /// The radio channel (what each drone has heard).
     pub fn channel(&self) -> &Channel {
         &self.channel
@@ -185,13 +200,15 @@ impl World {
             d.control_phase = phase(i, n, ct);
             d.beacon_phase = phase(i, n, bt);
         }
-        self.channel.set_params(params);
         if params.telemetry_ticks() != self.params.telemetry_ticks() {
             self.telemetry = params
                 .telemetry_ticks()
                 .map(|t| ardusim::Telemetry::new(&self.drones, t));
         }
         self.params = params.clone();
+        self.schedule();
+        self.channel.set_params(params);
+        self.beacons.invalidate();
         Ok(())
     }
 
@@ -218,51 +235,68 @@ impl World {
         }
     }
 
+    /// Sorts the drones by the ticks of their beacon and control periods they act at.
+    fn schedule(&mut self) {
+        let (ct, bt) = (self.params.control_ticks(), self.params.beacon_ticks());
+        self.beacon_due = Schedule::new(self.drones.iter().map(|d| d.beacon_phase), bt);
+        self.control_due = Schedule::new(self.drones.iter().map(|d| d.control_phase), ct);
+    }
+
     /// One physics step.
     pub fn step(&mut self) {
         let t = self.tick;
-        let (ct, bt) = (self.params.control_ticks(), self.params.beacon_ticks());
         if let Some(tel) = &mut self.telemetry {
             tel.sample(&self.drones, t);
         }
         let silent = self.params.ardusim.enabled && self.params.ardusim.silent_landing;
-        for (i, d) in self.drones.iter().enumerate() {
+        for &i in self.beacon_due.due(t) {
+            let i = i as usize;
+            let Some(d) = self.drones.get(i) else {
+                continue;
+            };
             // The ArduSim-like model: no beacon once the mission is done.
-            let quiet = silent && d.finished_tick.is_some();
-            if Drone::due(d.beacon_phase, t, bt) && !quiet {
-                let landed = d.status == Status::Landed;
-                let pos = self
-                    .telemetry
-                    .as_ref()
-                    .and_then(|tel| tel.pos(i))
-                    .unwrap_or(d.craft.pos);
-                self.channel.send(i, t, pos, d.craft.heading, landed);
+            if silent && d.finished_tick.is_some() {
+                continue;
+            }
+            let landed = d.status == Status::Landed;
+            let pos = self
+                .telemetry
+                .as_ref()
+                .and_then(|tel| tel.pos(i))
+                .unwrap_or(d.craft.pos);
+            if let Some(p) = self.channel.send(i, t, pos, d.craft.heading, landed) {
+                self.beacons.sent(i, p);
             }
         }
         self.deciding.clear();
-        self.deciding.extend(
-            self.drones
-                .iter()
-                .enumerate()
-                .filter(|(_, d)| Drone::due(d.control_phase, t, ct) && d.held.is_none())
-                .map(|(i, _)| i),
-        );
+        for &i in self.control_due.due(t) {
+            if self
+                .drones
+                .get(i as usize)
+                .is_some_and(|d| d.held.is_none())
+            {
+                self.deciding.push(i as usize);
+            }
+        }
         if !self.deciding.is_empty() && self.protocol != Protocol::None {
             let cell = self.protocol.cutoff(&self.params).max(10.0);
             self.beacons
-                .rebuild(&self.channel, self.drones.len(), t, cell);
+                .update(&self.channel, self.drones.len(), t, cell);
         }
         for k in 0..self.deciding.len() {
             if let Some(&i) = self.deciding.get(k) {
                 self.control(i);
             }
         }
-        let lag = ardusim::lag_factor(&self.params);
-        for d in &mut self.drones {
-            d.fly(&self.params.drone, lag);
-        }
         self.tick += 1;
-        self.observe();
+        // Each airframe flies, then the metrics take its true position while it is in cache.
+        let p = &self.params.drone;
+        let lag = ardusim::lag_factor(&self.params);
+        self.separation.observe(self.drones.iter_mut().map(|d| {
+            d.fly(p, lag);
+            (d.craft.pos, d.status.airborne())
+        }));
+        self.observe_field();
     }
 
     /// One control step of drone `i`: its mission, then the protocol's command from what it has
@@ -273,9 +307,14 @@ impl World {
             return;
         };
         let Some(target) = d.advance_mission(spec, self.tick, &self.params) else {
+            self.stalls.settle(i, self.tick);
             return;
         };
         let own_vel = d.craft.vel;
+        let stall_ticks = self.params.stall_ticks();
+        let (pos, wp) = (d.craft.pos, d.waypoint);
+        self.stalls
+            .observe(i, wp, pos.distance(target), pos, self.tick, stall_ticks);
         let own = Ownship {
             pos: known,
             heading: d.craft.heading,
@@ -295,7 +334,7 @@ impl World {
                 i,
                 own.pos,
                 reach,
-                &mut self.channel,
+                &self.channel,
                 self.tick,
                 &mut self.obstacles,
             );
@@ -344,6 +383,12 @@ impl World {
             .iter()
             .map(|d| (d.craft.pos, d.status.airborne()));
         self.separation.observe(snap);
+        self.observe_field();
+    }
+
+    /// The field's measures of this step, from the separation just observed: losses of
+    /// separation every step, predicted conflicts every `metrics.conflict_interval_s`.
+    fn observe_field(&mut self) {
         self.los.observe(self.separation.inside(), self.tick > 0);
         if self.tick % self.params.conflict_ticks() == 0 {
             let snap = self

@@ -12,7 +12,7 @@ import type { GuidePanel } from './guide';
 import type { Help } from './help';
 import type { Inspector } from './inspector';
 import type { LawPlots } from './lawplots';
-import { STATE, STATUS, type Params, type RunReport, type Scenario, type ScenarioInfo } from './types';
+import { STATE, STATUS, type Params, type RandomArea, type RunReport, type Scenario, type ScenarioInfo } from './types';
 
 /** The teaching parts of the page, for the scripting API. */
 export interface Teaching {
@@ -38,8 +38,8 @@ export function makeApi(app: App, clock: Clock, teach: Teaching, fuzzer: () => F
     lab: {
       /** A built-in name (with `drones` and `seed` for random), or a scenario object (defaults
        * filled in and checked by the core); returns the error shown, or null. */
-      load: (s: string | object, opts: { drones?: number; seed?: number } = {}) => {
-        if (typeof s === 'string') return app.loadNamed(s, opts.drones, opts.seed);
+      load: (s: string | object, opts: { drones?: number; seed?: number } & RandomArea = {}) => {
+        if (typeof s === 'string') return app.loadNamed(s, opts.drones, opts.seed, opts);
         try {
           return app.load(core.checkScenario(s) as Scenario);
         } catch (e) {
@@ -109,6 +109,8 @@ export function makeApi(app: App, clock: Clock, teach: Teaching, fuzzer: () => F
       stop: () => fuzzer()?.stop(),
       stats: () => fuzzer()?.stats() ?? null,
     },
+    /** For the crash-screen test only: the core traps at its next step, as a panic would. */
+    __armTrap: () => core.__armTrap(),
   };
 }
 

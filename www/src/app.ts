@@ -11,6 +11,7 @@ import { Lab, DEFAULT_PROTOCOLS, type ByName } from './sim';
 import { drawPane, ISO_LEVELS, type DrawOptions, type FieldShapes } from './render';
 import { View } from './view';
 import { SideView } from './sideview';
+import type { RandomArea } from './types';
 import { Pool, Cancelled } from './workers';
 import { SeparationChart } from './charts';
 import { Sliders, scenarioButtons } from './controls';
@@ -101,10 +102,11 @@ export class App {
     for (const fn of this.listeners[event]) fn();
   }
 
-  /** Loads a built-in or random scenario; returns the error shown, if any. */
-  loadNamed(name: string, drones?: number, seed?: number): string | null {
+  /** Loads a built-in or random scenario (for random, `area` 'ardusim' or 'auto', or a
+   * `density` in drones per km²); returns the error shown, if any. */
+  loadNamed(name: string, drones?: number, seed?: number, where: RandomArea = {}): string | null {
     try {
-      const s = core.getScenario(name, drones ?? null, seed ?? this.seed) as Scenario;
+      const s = core.getScenario(name, drones ?? null, seed ?? this.seed, where.area ?? null, where.density ?? null) as Scenario;
       if (seed !== undefined) this.seed = seed;
       return this.load(s, { name, drones: name.toLowerCase() === 'random' ? (drones ?? null) : null });
     } catch (e) {
@@ -400,7 +402,7 @@ export class App {
     this.lab.updateReports();
     this.chart.sample(this.lab);
     this.chart.update(this.lab.time);
-    renderMetrics(this.lab, getParam(this.params, 'metrics.collision_distance_m'));
+    renderMetrics(this.lab, getParam(this.params, 'metrics.collision_distance_m'), getParam(this.params, 'metrics.stall_s'));
   }
 
   /** Index of the live drone nearest to a canvas point within `radius` px, or -1. */

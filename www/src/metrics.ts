@@ -6,13 +6,13 @@
 import { byId } from './dom';
 import { shortName } from './protocols';
 import type { Lab } from './sim';
-import type { RunReport } from './types';
+import { STATE, type RunReport } from './types';
 
 function fmt(v: number | null | undefined, d = 2): string {
   return v === null || v === undefined || !Number.isFinite(v) ? '—' : v.toFixed(d);
 }
 
-export function renderMetrics(lab: Lab, safety: number): void {
+export function renderMetrics(lab: Lab, safety: number, stallS: number): void {
   const base = lab.baseline;
   lab.panes.forEach((p, k) => {
     const r = p.report!;
@@ -24,6 +24,9 @@ export function renderMetrics(lab: Lab, safety: number): void {
     const running = base !== null && t > base ? t - base : null;
     const over = finished ? fmt(r.overhead_s) : running !== null ? `≥ ${fmt(running)}` : '—';
     const min = r.min_separation_m;
+    // Drones stalled now: no progress toward their waypoint for metrics.stall_s.
+    let stalled = 0;
+    for (let o = STATE.STALLED; o < p.state.length; o += STATE.STRIDE) if (p.state[o] === 1) stalled++;
     const box = document.getElementById(`metrics-${k}`);
     if (!box) return;
     box.innerHTML =
@@ -31,7 +34,8 @@ export function renderMetrics(lab: Lab, safety: number): void {
       `<span><b>Overhead</b><span data-m="overhead">${over}</span> s</span>` +
       `<span><b>Min separation</b><span data-m="minsep" class="${min !== null && min < safety ? 'bad' : ''}">${fmt(min)}</span> m${min !== null && min < safety ? ' <span class="warn" aria-label="below the collision distance">⚠</span>' : ''}</span>` +
       `<span><b>Possible collisions</b><span data-m="collisions" class="${r.possible_collisions ? 'bad' : ''}">${r.possible_collisions}</span>${r.possible_collisions ? ' <span class="warn" aria-hidden="true">⚠</span>' : ''}</span>` +
-      `<span><b>Status</b><span data-m="status">${finished ? 'finished' : timedOut ? 'time limit — not finished' : 'flying'}</span></span>` +
+      `<span><b>Stalled</b><span data-m="stalled" class="${stalled ? 'bad' : ''}" title="drones with no progress toward their waypoint for ${fmt(stallS, 0)} s">${stalled}</span></span>` +
+      `<span><b>Status</b><span data-m="status">${finished ? 'finished' : timedOut ? (r.ended === 'stalled' ? 'time limit — stalled' : 'time limit — not finished') : 'flying'}</span></span>` +
       fieldMetrics(r, p.sim.liveCounts());
   });
   byId('compare').textContent = compareLine(lab.panes.map((p) => p.report!), lab.panes.map((p) => shortName(p.protocol)), base);

@@ -60,6 +60,8 @@ export const ISO_LEVELS = [0.9, 0.6, 0.3, 0.1];
 /** The lobe is filled down to this level, the level the pixel test looks for. */
 export const LOBE_FILL_LEVEL = 0.3;
 export const LOBE_FILL = 'rgba(230, 159, 0, 0.30)';
+/** The square round a stalled drone. */
+export const STALL_COLOUR = '#d98c00';
 const LOBE_LINE = 'rgba(170, 105, 0, 0.85)';
 const LOBE_RING = 'rgba(170, 105, 0, 0.45)';
 const FIELD_FILL = { ffp: 'rgba(0, 114, 178, 0.10)', dffp: 'rgba(0, 114, 178, 0.06)' };
@@ -445,10 +447,19 @@ export function drawPane(
       ctx.stroke();
       continue;
     }
-    drawIcon(ctx, px, py, st[o + STATE.HEADING]!, (small ? 6 : 10) * lw, COLOURS[i % COLOURS.length]!, avoids(i), st[o + STATE.HELD] === 1, lw);
+    const size = (small ? 6 : 10) * lw;
+    drawIcon(ctx, px, py, st[o + STATE.HEADING]!, size, COLOURS[i % COLOURS.length]!, avoids(i), st[o + STATE.HELD] === 1, lw);
+    // Stalled (no progress toward its waypoint for metrics.stall_s): an amber square round it.
+    const stalled = st[o + STATE.STALLED] === 1;
+    if (stalled) {
+      const r = size * 1.8;
+      ctx.strokeStyle = STALL_COLOUR;
+      ctx.lineWidth = 2 * lw;
+      ctx.strokeRect(px - r, py - r, 2 * r, 2 * r);
+    }
     if (!small) {
       ctx.fillStyle = '#333';
-      labels.place(ctx, `${scenario.drones[i]!.id} ${st[o + STATE.X + 2]!.toFixed(0)} m`, px + 12 * lw, py - 8 * lw, view.width);
+      labels.place(ctx, `${scenario.drones[i]!.id} ${st[o + STATE.X + 2]!.toFixed(0)} m${stalled ? ' stalled' : ''}`, px + 12 * lw, py - 8 * lw, view.width);
     }
   }
 

@@ -197,7 +197,14 @@ lookahead_s: number,
  * How often conflicts are detected, s: a multiple of the physics step. 1 s, BlueSky's
  * `asas_dt`; the prediction looks 30 s ahead, so a finer interval changes little but costs.
  */
-conflict_interval_s: number, };
+conflict_interval_s: number, 
+/**
+ * A drone that gets no closer to its waypoint for this long is stalled, s. 30 s: six beacon
+ * timeouts; long enough that no D-FFP manoeuvre of table 5.1 counts (the longest overhead
+ * is 14 s), short enough that FFP's head-on stand-off (the two drones held face to face
+ * for 44 s until the noise tips them aside) does.
+ */
+stall_s: number, };
 
 /**
  * SD-FFP, our safe variant of D-FFP (protocol `sdffp`). It flies the `dffp` section's lobe
@@ -470,7 +477,17 @@ extra_distance_m: number | null,
 /**
  * Per drone, in scenario order.
  */
-drones: Array<DroneReport>, };
+drones: Array<DroneReport>, 
+/**
+ * `completed`, `time_limit` (some unfinished drone was still getting closer) or `stalled`
+ * (every unfinished drone was stalled); null while the run goes on.
+ */
+ended: Ended | null, 
+/**
+ * Every stall, in the order detected: a drone without progress toward its waypoint for
+ * `metrics.stall_s` (see `metrics::stalls`). Empty when none.
+ */
+stalls: Array<StallReport>, };
 
 /**
  * One drone's figures.
@@ -530,6 +547,33 @@ time_s: number | null,
  * Conflict events with protocol `none`.
  */
 conflicts: bigint, };
+
+/**
+ * One stall.
+ */
+export type StallReport = { 
+/**
+ * Drone id.
+ */
+id: string, 
+/**
+ * Its last progress toward its waypoint before the stall, s.
+ */
+since_s: number, 
+/**
+ * When it made progress again (or was dropped by the user, or its mission ended), s; null
+ * while still stalled at the end.
+ */
+until_s: number | null, 
+/**
+ * Where it was when the stall was detected (`metrics.stall_s` after `since_s`), m.
+ */
+pos: [number, number, number], };
+
+/**
+ * How a run ended, as `run --json` reports it.
+ */
+export type Ended = "completed" | "time_limit" | "stalled";
 
 /**
  * One D-FFP setting of the sweep.
@@ -965,7 +1009,7 @@ ceiling: number, };
 
 /** Offsets into the per-frame state, `STATE.STRIDE` numbers per drone (src/sim/frame.rs). */
 export const STATE = {
-  STRIDE: 25,
+  STRIDE: 26,
   X: 0,
   VX: 3,
   HEADING: 6,
@@ -981,6 +1025,7 @@ export const STATE = {
   AVOIDS: 22,
   VIOLATING: 23,
   NEAREST: 24,
+  STALLED: 25,
 } as const;
 
 /** The head of an inspected step's flat record (src/sim/inspect.rs `head`); `INSPECT_ROW.STRIDE` numbers per obstacle follow. */
