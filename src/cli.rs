@@ -2,8 +2,12 @@
 //! number it prints comes from `dffp::sim` and `dffp::experiments`.
 
 use clap::{Parser, Subcommand};
-use dffp::experiments::sweep::{self, SweepGrid, SweepResult};
-use dffp::experiments::{self, text};
+use dffp::experiments::grid::{Axis, GridSpec};
+use dffp::experiments::plan::{self, Kind, Options, Output, Plan};
+use dffp::experiments::stats::seed_list;
+use dffp::experiments::sweep::{self, SweepGrid};
+use dffp::experiments::text;
+use dffp::export;
 use dffp::request::resolve_run;
 use dffp::scenario::source::{is_file_name, parse_seed, ScenarioSource};
 use dffp::scenario::{self, random};
@@ -35,6 +39,13 @@ struct Common {
     /// Print JSON instead of a table.
     #[arg(long)]
     json: bool,
+    /// Fly each cell with N seeds (--seed, --seed + 1, ...) and report mean, spread, 95 %
+    /// interval, worst case and share below the collision distance.
+    #[arg(long, value_name = "N")]
+    seeds: Option<usize>,
+    /// Also write the runs to FILE as CSV, one row per drone per run.
+    #[arg(long, value_name = "FILE")]
+    csv: Option<String>,
 }
 
 #[derive(Subcommand)]
@@ -69,6 +80,13 @@ enum Cmd {
         /// Drones, for `--scenario random`.
         #[arg(long)]
         drones: Option<usize>,
+        /// Also write the trajectory to FILE as CSV (protocol, t_s, id, x_m, y_m, z_m,
+        /// heading_deg, speed_m_s).
+        #[arg(long, value_name = "FILE")]
+        trajectory: Option<String>,
+        /// Seconds between two trajectory rows.
+        #[arg(long, value_name = "S", default_value_t = export::TRAJECTORY_EVERY_S)]
+        every: f64,
         #[command(flatten)]
         common: Common,
     },
@@ -77,18 +95,33 @@ enum Cmd {
         #[command(flatten)]
         common: Common,
     },
-    /// Table 5.2: D-FFP random missions of 10, 25 and 50 drones.
+    /// Table 5.2: D-FFP random missions of 10, 25 and 50 drones (or --drones 10,25,80).
     Random {
         #[command(flatten)]
         common: Common,
+        /// Drone counts, comma-separated.
+        #[arg(long, value_name = "N,N,...", value_delimiter = ',')]
+        drones: Option<Vec<usize>>,
     },
-    /// Table 4.1's sweep: 81 D-FFP settings x 4 missions, ranked.
+    /// Table 4.1's sweep (81 D-FFP settings x 4 missions), or your own grid; ranked.
     Sweep {
         #[command(flatten)]
         common: Common,
-        /// Also write every mission as a CSV row to FILE.
+        /// A grid file (`dffp-grid/1`, see the README); axes it leaves out keep table 4.1's.
         #[arg(long, value_name = "FILE")]
-        csv: Option<String>,
+        grid: Option<String>,
+        /// fr_dist values: 50,60,70 or from:to:step (50:70:10); overrides the grid file's.
+        #[arg(long, value_name = "VALUES")]
+        fr_dist: Option<String>,
+        /// alpha values, as --fr-dist.
+        #[arg(long, value_name = "VALUES")]
+        alpha: Option<String>,
+        /// dir_factor values, as --fr-dist.
+        #[arg(long, value_name = "VALUES")]
+        dir_factor: Option<String>,
+        /// dir_ratio values, as --fr-dist.
+        #[arg(long, value_name = "VALUES")]
+        dir_ratio: Option<String>,
         /// Rows to print (text mode).
         #[arg(long, default_value_t = 10)]
         top: usize,
@@ -144,98 +177,128 @@ fn json<T: serde::Serialize>(v: &T) -> String {
     serde_json::to_string(v).unwrap_or_default()
 }
 
-fn cmd_run(spec: &str, protocol: &str, drones: Option<usize>, c: &Common) -> Result<()> {
+fn write_file(path: &str, text: &str) -> Result<()> {
+    std::fs::write(path, text).map_err(|e| Error::new(format!("{path}: cannot write ({e})")))
+}
+
+/// `--csv FILE`: the runs of `out` (flown with `params`).
+fn write_csv(c: &Common, out: &Output, params: &Params) -> Result<()> {
+    match &c.csv {
+        Some(path) => write_file(path, &export::output_csv(out, params)?),
+        None => Ok(()),
+    }
+}
+
+fn cmd_run(
+    spec: &str,
+    protocol: &str,
+    drones: Option<usize>,
+    trajectory: &Option<String>,
+    every: f64,
+    c: &Common,
+) -> Result<()> {
     let seed = parse_seed(&c.seed)?;
+    let source = source(spec)?;
     let r = resolve_run(
-        &source(spec)?,
+        &source,
         protocol,
         Some(load_params(&c.params)?),
         Some(seed),
         drones,
     )?;
-    let report = sim::run(&r.scenario, r.protocol, &r.params, r.seed)?;
-    out(&if c.json {
-        json(&report)
-    } else {
-        text::run_summary(&report)
-    });
-    Ok(())
-}
-
-fn cmd_table(c: &Common) -> Result<()> {
-    let seed = parse_seed(&c.seed)?;
-    let params = load_params(&c.params)?;
-    let runs = experiments::table(&params, seed)?;
-    out(&if c.json {
-        json(&runs)
-    } else {
-        text::table_5_1(&runs, seed, params.metrics.collision_distance_m)
-    });
-    Ok(())
-}
-
-fn cmd_random(c: &Common) -> Result<()> {
-    let seed = parse_seed(&c.seed)?;
-    let params = load_params(&c.params)?;
-    let runs = experiments::random_table(&params, seed)?;
-    out(&if c.json {
-        json(&runs)
-    } else {
-        text::table_5_2(&runs, seed)
-    });
-    Ok(())
-}
-
-/// The table 4.1 sweep on every core, timed.
-fn run_sweep(params: &Params, seed: u64) -> Result<SweepResult> {
-    let t0 = Instant::now();
-    let rows = sweep::sweep(
-        &SweepGrid::default(),
-        params,
-        seed,
-        sweep::default_threads(),
-    )?;
-    Ok(SweepResult::from_rows(rows, t0.elapsed().as_secs_f64()))
-}
-
-fn sweep_csv(result: &SweepResult) -> String {
-    let mut text = String::from("fr_dist,alpha,dir_factor,dir_ratio,mission,completed,mission_time_s,baseline_time_s,overhead_s,min_separation_m,possible_collisions\n");
-    for r in &result.ranked {
-        for m in &r.runs {
-            let f = |v: Option<f64>| v.map(|x| x.to_string()).unwrap_or_default();
-            text.push_str(&format!(
-                "{},{},{},{},{},{},{},{},{},{},{}\n",
-                r.setting.fr_dist,
-                r.setting.alpha,
-                r.setting.dir_factor,
-                r.setting.dir_ratio,
-                m.scenario,
-                m.completed,
-                f(m.mission_time_s),
-                f(m.baseline_time_s),
-                f(m.overhead_s),
-                f(m.min_separation_m),
-                m.possible_collisions
-            ));
+    if let Some(path) = trajectory {
+        let t = export::trajectory_csv(&r.scenario, &[r.protocol], &r.params, r.seed, every)?;
+        write_file(path, &t)?;
+    }
+    let (result, printed) = match c.seeds {
+        Some(n) => {
+            let res = plan::run_seeds(&source, protocol, &r.params, &seed_list(seed, n)?, drones)?;
+            let printed = if c.json {
+                json(&res)
+            } else {
+                text::seeded(&format!("{spec} under {protocol}"), &res, false)
+            };
+            (Output::Seeded(res), printed)
         }
-    }
-    text
+        None => {
+            let report = sim::run(&r.scenario, r.protocol, &r.params, r.seed)?;
+            let printed = if c.json {
+                json(&report)
+            } else {
+                text::run_summary(&report)
+            };
+            (Output::Runs(vec![report]), printed)
+        }
+    };
+    write_csv(c, &result, &r.params)?;
+    out(&printed);
+    Ok(())
 }
 
-fn cmd_sweep(c: &Common, csv: &Option<String>, top: usize) -> Result<()> {
+/// Table 5.1, table 5.2 or a sweep: the core's plan on every core.
+fn cmd_experiment(
+    kind: Kind,
+    c: &Common,
+    drones: Option<Vec<usize>>,
+    grid: Option<GridSpec>,
+    top: usize,
+) -> Result<()> {
     let seed = parse_seed(&c.seed)?;
     let params = load_params(&c.params)?;
-    let result = run_sweep(&params, seed)?;
-    if let Some(path) = csv {
-        std::fs::write(path, sweep_csv(&result))
-            .map_err(|e| Error::new(format!("{path}: cannot write ({e})")))?;
-    }
+    let opts = Options {
+        params: Some(params.clone()),
+        seed: Some(seed as f64),
+        seeds: c.seeds,
+        drones,
+        grid,
+    };
+    let t0 = Instant::now();
+    let result =
+        Plan::new(kind, &opts)?.run_all(sweep::default_threads(), || t0.elapsed().as_secs_f64())?;
+    write_csv(c, &result, &params)?;
+    let cd = params.metrics.collision_distance_m;
     out(&if c.json {
         json(&result)
     } else {
-        text::sweep(&result, top, params.metrics.collision_distance_m)
+        match (&result, kind) {
+            (Output::Runs(runs), Kind::Table) => text::table_5_1(runs, seed, cd),
+            (Output::Runs(runs), _) => text::table_5_2(runs, seed),
+            (Output::Seeded(s), Kind::Table) => text::seeded("Table 5.1 on this model", s, true),
+            (Output::Seeded(s), _) => text::seeded("Table 5.2 on this model (D-FFP)", s, false),
+            (Output::Sweep(s), _) => text::sweep(s, top, cd),
+        }
     });
     Ok(())
+}
+
+/// `--grid FILE` and the four axis options (which override the file's).
+fn sweep_grid(
+    file: &Option<String>,
+    axes: [(&str, &Option<String>); 4],
+) -> Result<Option<GridSpec>> {
+    let mut g = match file {
+        Some(path) => {
+            let spec = GridSpec::from_json(&read_file(path)?).map_err(|e| e.context(path))?;
+            // Checked here too, so that a bad range names the file (the core checks again
+            // against the run's parameters).
+            spec.resolve(&Params::default())
+                .map_err(|e| e.context(path))?;
+            Some(spec)
+        }
+        None => None,
+    };
+    for (name, text) in axes {
+        let Some(text) = text else { continue };
+        let axis = Some(Axis::parse(&format!("--{}", name.replace('_', "-")), text)?);
+        let spec = g.get_or_insert_with(GridSpec::default);
+        match name {
+            "fr_dist" => spec.fr_dist = axis,
+            "alpha" => spec.alpha = axis,
+            "dir_factor" => spec.dir_factor = axis,
+            _ => spec.dir_ratio = axis,
+        }
+    }
+    Ok(g)
 }
 
 fn cmd_step() -> Result<()> {
@@ -287,7 +350,7 @@ fn cmd_bench(as_json: bool, seconds: f64) -> Result<()> {
         ));
     }
     let params = Params::default();
-    let mut rows = Vec::new();
+    let mut bench = Vec::new();
     for n in [2usize, 10, 50, 200, 1000] {
         let s = random::generate(n, random::DEFAULT_SEED)?;
         let mut w = World::new(&s, Protocol::Dffp, &params, random::DEFAULT_SEED)?;
@@ -300,7 +363,7 @@ fn cmd_bench(as_json: bool, seconds: f64) -> Result<()> {
         }
         let wall = t0.elapsed().as_secs_f64().max(1e-9);
         let sim_s = w.time_s();
-        rows.push(BenchRow {
+        bench.push(BenchRow {
             drones: n,
             simulated_s: sim_s,
             wall_s: wall,
@@ -309,10 +372,18 @@ fn cmd_bench(as_json: bool, seconds: f64) -> Result<()> {
             real_time_factor: sim_s / wall,
         });
     }
-    let sweep_wall = run_sweep(&params, random::DEFAULT_SEED)?.wall_time_s;
+    let t0 = Instant::now();
+    let rows = sweep::sweep(
+        &SweepGrid::default(),
+        &params,
+        random::DEFAULT_SEED,
+        sweep::default_threads(),
+    )?;
+    let sweep_wall = t0.elapsed().as_secs_f64();
+    let sweep_missions: usize = rows.iter().map(|r| r.runs.len()).sum();
     if as_json {
         out(&json(
-            &serde_json::json!({ "random_dffp": rows, "sweep_missions": 324, "sweep_wall_s": sweep_wall }),
+            &serde_json::json!({ "random_dffp": bench, "sweep_missions": sweep_missions, "sweep_wall_s": sweep_wall }),
         ));
         return Ok(());
     }
@@ -321,14 +392,14 @@ fn cmd_bench(as_json: bool, seconds: f64) -> Result<()> {
         params.drone.physics_dt_s
     ));
     out("drones   wall s   steps/s   drone-steps/s   real-time factor");
-    for r in &rows {
+    for r in &bench {
         out(&format!(
             "{:>6} {:>8.3} {:>9.0} {:>15.0} {:>17.1}x",
             r.drones, r.wall_s, r.steps_per_s, r.drone_steps_per_s, r.real_time_factor
         ));
     }
     out(&format!(
-        "Sweep (324 missions): {sweep_wall:.2} s wall time."
+        "Sweep ({sweep_missions} missions): {sweep_wall:.2} s wall time."
     ));
     Ok(())
 }
@@ -397,11 +468,32 @@ pub fn main() -> ExitCode {
             scenario,
             protocol,
             drones,
+            trajectory,
+            every,
             common,
-        } => cmd_run(scenario, protocol, *drones, common),
-        Cmd::Table { common } => cmd_table(common),
-        Cmd::Random { common } => cmd_random(common),
-        Cmd::Sweep { common, csv, top } => cmd_sweep(common, csv, *top),
+        } => cmd_run(scenario, protocol, *drones, trajectory, *every, common),
+        Cmd::Table { common } => cmd_experiment(Kind::Table, common, None, None, 0),
+        Cmd::Random { common, drones } => {
+            cmd_experiment(Kind::Random, common, drones.clone(), None, 0)
+        }
+        Cmd::Sweep {
+            common,
+            grid,
+            fr_dist,
+            alpha,
+            dir_factor,
+            dir_ratio,
+            top,
+        } => sweep_grid(
+            grid,
+            [
+                ("fr_dist", fr_dist),
+                ("alpha", alpha),
+                ("dir_factor", dir_factor),
+                ("dir_ratio", dir_ratio),
+            ],
+        )
+        .and_then(|g| cmd_experiment(Kind::Sweep, common, None, g, *top)),
         Cmd::Step => cmd_step(),
         Cmd::Bench { json, seconds } => cmd_bench(*json, *seconds),
     };

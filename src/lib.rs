@@ -10,6 +10,7 @@
 //!   a run: [`sim::World`], [`sim::run`]; metrics: [`metrics`]
 //! - the thesis's experiments (tables 5.1, 5.2, the 4.1 sweep): [`experiments`]
 //! - one control step by hand: [`step`]; the browser's one-call run: [`request`]
+//! - CSV files of runs and trajectories: [`export`]
 //!
 //! The core has no browser or WebAssembly code; `wasm.rs` wraps it for the lab. All
 //! transcendental maths goes through `libm`, so native and WebAssembly agree to the bit.
@@ -19,6 +20,7 @@ pub mod comms;
 pub mod drone;
 pub mod error;
 pub mod experiments;
+pub mod export;
 pub mod metrics;
 pub mod params;
 pub mod protocol;

@@ -298,6 +298,8 @@ impl Params {
     /// The number at a dotted path (`dffp.fr_dist`), or `None` when there is no such parameter.
     /// Every numeric field is here (a test checks it against the serialised form); a plain
     /// match, because a trip through `serde_json::Value` cost the page 5 KB for two lookups.
+    // Not inlined: one copy of the match for get, set and values.
+    #[inline(never)]
     fn slot(&mut self, path: &str) -> Option<&mut f64> {
         let (f, d, c, m, k) = (
             &mut self.ffp,
@@ -346,6 +348,15 @@ impl Params {
             .ok_or_else(|| Error::field(path, "no such parameter"))
     }
 
+    /// Every number in [`PATHS`] order (the runs CSV's parameter columns).
+    pub fn values(&self) -> Vec<f64> {
+        let mut p = self.clone();
+        PATHS
+            .iter()
+            .map(|path| p.slot(path).map_or(f64::NAN, |v| *v))
+            .collect()
+    }
+
     /// Sets one parameter by its dotted path and checks the result; on error `self` is unchanged.
     pub fn set(&mut self, path: &str, value: f64) -> Result<()> {
         finite(path, value)?;
@@ -374,6 +385,38 @@ impl Params {
             .map_err(|e| Error::new(e.message().replacen(&path, &format!("params.{key}"), 1)))
     }
 }
+
+/// Every numeric parameter by its dotted path, in the order of the file format (a test checks
+/// that each number is listed once): the parameter columns of the runs CSV.
+pub const PATHS: [&str; 27] = [
+    "ffp.fr_dist",
+    "ffp.alpha",
+    "dffp.fr_dist",
+    "dffp.alpha",
+    "dffp.dir_factor",
+    "dffp.dir_ratio",
+    "dffp.floor_min",
+    "dffp.ceiling_max",
+    "dffp.limit_margin",
+    "dffp.altitude_band",
+    "control.max_speed",
+    "control.t_dist",
+    "control.repulsion_gain",
+    "control.waypoint_radius",
+    "control.period_s",
+    "drone.accel_h",
+    "drone.climb_rate",
+    "drone.descent_rate",
+    "drone.accel_z",
+    "drone.yaw_rate_deg_s",
+    "drone.physics_dt_s",
+    "comms.beacon_period_s",
+    "comms.timeout_s",
+    "comms.loss",
+    "comms.latency_s",
+    "comms.noise_sigma_m",
+    "metrics.collision_distance_m",
+];
 
 /// One slider of the lab: a parameter's path, label, unit and sensible range.
 #[derive(Debug, Clone, Serialize, TS)]
@@ -514,6 +557,11 @@ mod tests {
         let mut all = Vec::new();
         leaves("", &serde_json::to_value(&p).unwrap(), &mut all);
         assert!(all.len() >= 27);
+        let mut listed: Vec<&str> = all.iter().map(|(p, _)| p.as_str()).collect();
+        let mut paths = PATHS.to_vec();
+        listed.sort_unstable();
+        paths.sort_unstable();
+        assert_eq!(listed, paths, "PATHS must list every number once");
         for (path, value) in all {
             assert_eq!(p.get(&path).unwrap(), value, "{path}");
         }

@@ -1,5 +1,9 @@
 //! The WebAssembly binding: thin `#[wasm_bindgen]` handles around the core, nothing else.
 //!
+//! Constant data (the built-in catalogue, the default parameters, the sliders, the thesis's
+//! figures, the CSV header) is not here: tests/typescript.rs writes it into the page's
+//! generated/core.ts at build time, which keeps it out of the WebAssembly.
+//!
 //! Scenarios and parameters cross once, as JSON text parsed by the command line's own parser
 //! (so an unknown field is an error here too, with the same message). Each frame's state stays in
 //! WASM memory: `refresh()` writes it and JavaScript reads it through a `Float64Array` view at
@@ -8,16 +12,18 @@
 #![allow(missing_docs)]
 
 use crate::error::{parse_json, Error};
-use crate::params::{slider_params, Params};
+use crate::experiments::stats::CellSummary;
+use crate::experiments::sweep::row_figures;
+use crate::export;
+use crate::params::Params;
 use crate::protocol::dffp::iso_line;
 use crate::request::{parse_request, resolve_run};
-use crate::scenario::builtin::catalog;
 use crate::scenario::kml::Placemark;
 use crate::scenario::source::{
     from_json_file, from_kml_placemarks, resolve, seed_from_f64, ScenarioSource,
 };
 use crate::scenario::Scenario;
-use crate::sim::{baseline_time, World};
+use crate::sim::{baseline_time, run_with_baseline, RunReport, World};
 use serde::de::DeserializeOwned;
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
@@ -72,12 +78,6 @@ fn start() {
 #[wasm_bindgen]
 pub fn version() -> String {
     crate::VERSION.to_string()
-}
-
-/// The built-in scenarios: `[{name, description, drones}]`.
-#[wasm_bindgen]
-pub fn scenarios() -> JsValue {
-    to_js(&catalog())
 }
 
 /// A scenario object: a built-in name, or `random` with `drones` and `seed` (as the CLI resolves it).
@@ -139,22 +139,10 @@ pub fn check_scenario(scenario: JsValue) -> Result<JsValue, JsError> {
     Ok(to_js(&s))
 }
 
-/// Every parameter with its default.
-#[wasm_bindgen(js_name = defaultParams)]
-pub fn default_params() -> JsValue {
-    to_js(&Params::default())
-}
-
 /// Checks a parameters object and returns it with its defaults filled in.
 #[wasm_bindgen(js_name = checkParams)]
 pub fn check_params(params: JsValue) -> Result<JsValue, JsError> {
     params_from(params).map(|p| to_js(&p))
-}
-
-/// The lab's sliders: `[{path, label, unit, min, max, step, default}]`.
-#[wasm_bindgen]
-pub fn sliders() -> JsValue {
-    to_js(&slider_params())
 }
 
 /// One iso-line of the D-FFP field for `params`, in the drone's frame (x right, y forward, m),
@@ -186,6 +174,80 @@ pub fn baseline_time_js(
     let p = params_from(params)?;
     let seed = seed_from_f64(seed).map_err(js_err)?;
     baseline_time(&s, &p, seed).map_err(js_err)
+}
+
+/// `dffp.run`'s request flown (`result` is `dffp run --json`'s object) with its runs CSV
+/// records (`csv`). `baseline`: the no-avoidance time when already known (NaN: it did not
+/// complete), so that a table's or a sweep's runs share their mission's baseline as on the
+/// command line; absent, it is flown too.
+#[wasm_bindgen(js_name = runRecords)]
+pub fn run_records(request: JsValue, baseline: Option<f64>) -> Result<JsValue, JsError> {
+    let r = parse_request(&json_text(&request, "run")?)
+        .and_then(|q| q.resolve())
+        .map_err(js_err)?;
+    let report = match baseline {
+        Some(b) => run_with_baseline(
+            &r.scenario,
+            r.protocol,
+            &r.params,
+            r.seed,
+            b.is_finite().then_some(b),
+        ),
+        None => crate::sim::run(&r.scenario, r.protocol, &r.params, r.seed),
+    }
+    .map_err(js_err)?;
+    let csv = Utf8(export::runs_record_bytes(&[(&report, &r.params)]));
+    Ok(to_js(&RunWithCsv {
+        result: report,
+        csv,
+    }))
+}
+
+/// [`run_records`]' answer.
+#[derive(serde::Serialize)]
+struct RunWithCsv {
+    result: RunReport,
+    csv: Utf8,
+}
+
+/// CSV text as UTF-8 bytes (a `Uint8Array`; the page decodes it with `TextDecoder`): the text
+/// is UTF-8 by construction, and checking it again here would cost the page 1 KB.
+struct Utf8(Vec<u8>);
+
+impl Serialize for Utf8 {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        s.serialize_bytes(&self.0)
+    }
+}
+
+/// A cell's figures over several seeds from its runs' numbers (`flat_numbers`: per run 1 or 0
+/// for completed, then the numeric fields in `NUMERIC_FIELDS` order, NaN for null), as
+/// `CellSummary::to_flat`'s numbers.
+#[wasm_bindgen(js_name = cellSummary)]
+pub fn cell_summary(values: Vec<f64>, collision_distance_m: f64) -> Vec<f64> {
+    CellSummary::of_flat(&values, collision_distance_m).to_flat()
+}
+
+/// A sweep row's figures from its runs' numbers (as [`cell_summary`]'s, missions in order and
+/// the seeds within each), as `RowFigures::to_flat`'s numbers.
+#[wasm_bindgen(js_name = rowFigures)]
+pub fn row_figures_js(
+    values: Vec<f64>,
+    seeds: u32,
+    collision_distance_m: f64,
+    seeded: bool,
+) -> Vec<f64> {
+    row_figures(&values, seeds as usize, collision_distance_m, seeded).to_flat()
+}
+
+/// `dffp run --trajectory`'s CSV for a `dffp.run` request, one row every `every_s` (header
+/// included; the page joins the panes' files under one header), as UTF-8 bytes.
+#[wasm_bindgen(js_name = trajectoryCsv)]
+pub fn trajectory_csv(request: JsValue, every_s: f64) -> Result<Vec<u8>, JsError> {
+    let r = parse_request(&json_text(&request, "run")?)
+        .and_then(|q| q.resolve())
+        .map_err(js_err)?;
+    export::trajectory_bytes(&r.scenario, &[r.protocol], &r.params, r.seed, every_s).map_err(js_err)
 }
 
 /// A live simulation for one pane.

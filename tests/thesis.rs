@@ -109,7 +109,7 @@ fn sweep_finds_a_safe_setting() {
         sweep::default_threads(),
     )
     .unwrap();
-    let result = sweep::SweepResult::from_rows(rows, 0.0);
+    let result = sweep::SweepResult::from_rows(rows, 0.0, None);
     assert_eq!(result.missions, 324);
     let best = &result.ranked[0];
     assert!(

@@ -10,11 +10,25 @@
     clippy::indexing_slicing
 )]
 
-use dffp::experiments::sweep::{Setting, SweepGrid, SweepResult, SweepRow};
+use dffp::experiments::grid::{Axis, GridSpec, Range, GRID_FORMAT, MAX_AXIS_VALUES};
+use dffp::experiments::headline::{thesis_figures, ThesisFigures};
+use dffp::experiments::plan::{Output, MAX_SIZES};
+use dffp::experiments::stats::{
+    CellStats, CellSummary, SeededResult, Summary, INTERVAL, MAX_SEEDS, NUMERIC_FIELDS,
+    SUMMARY_WIDTH,
+};
+use dffp::experiments::sweep::{
+    RowFigures, Setting, SweepGrid, SweepResult, SweepRow, SweepStats, MAX_SETTINGS, SWEEP_MISSIONS,
+};
+use dffp::experiments::thesis::ThesisRow;
+use dffp::experiments::{random_sizes, CANONICAL};
+use dffp::export::{runs_header_line, TRAJECTORY_EVERY_S};
+use dffp::params::slider_params;
 use dffp::params::{
     CommsParams, ControlParams, DffpParams, DroneParams, FfpParams, MetricsParams, ParamInfo,
     Params,
 };
+use dffp::scenario::builtin::catalog;
 use dffp::scenario::builtin::ScenarioInfo;
 use dffp::scenario::{DroneSpec, Scenario};
 use dffp::sim::{frame, DroneReport, RunReport, Status};
@@ -56,7 +70,20 @@ fn generated() -> String {
         decl::<SweepGrid>(&cfg),
         decl::<SweepRow>(&cfg),
         decl::<SweepResult>(&cfg),
+        decl::<SweepStats>(&cfg),
+        decl::<RowFigures>(&cfg),
+        decl::<Summary>(&cfg),
+        decl::<CellSummary>(&cfg),
+        decl::<CellStats>(&cfg),
+        decl::<SeededResult>(&cfg),
+        decl::<Output>(&cfg),
+        decl::<GridSpec>(&cfg),
+        decl::<Axis>(&cfg),
+        decl::<Range>(&cfg),
+        decl::<ThesisRow>(&cfg),
+        decl::<ThesisFigures>(&cfg),
     ]);
+    parts.push(constants());
     let mut state = String::from(
         "/** Offsets into the per-frame state, `STATE.STRIDE` numbers per drone (src/sim/frame.rs). */\nexport const STATE = {\n",
     );
@@ -74,6 +101,46 @@ fn generated() -> String {
     status.push_str("} as const;\nexport type StatusCode = (typeof STATUS)[keyof typeof STATUS];");
     parts.push(status);
     parts.join("\n\n") + "\n"
+}
+
+/// `export const NAME: TYPE = value;`, the value as the core serialises it.
+fn constant<T: serde::Serialize>(doc: &str, name: &str, ty: &str, value: &T) -> String {
+    let json = serde_json::to_string_pretty(value).unwrap();
+    format!("/** {doc} */\nexport const {name}: {ty} = {json};")
+}
+
+/// `NAME: "TS type" = value, "doc";` lines to constants (a macro: one line each).
+macro_rules! constants {
+    ($($name:ident: $ty:literal = $value:expr, $doc:literal;)*) => {
+        vec![$(constant($doc, stringify!($name), $ty, &$value)),*]
+    };
+}
+
+/// Constant data the page would otherwise ask the WebAssembly for (keeping it out of the
+/// .wasm saves the page about 3 KB gzipped), and the experiments' fixed lists.
+fn constants() -> String {
+    let header = runs_header_line().unwrap();
+    constants! {
+        SCENARIOS: "ScenarioInfo[]" = catalog(), "The built-in scenarios (`dffp scenarios --json`).";
+        DEFAULT_PARAMS: "Params" = Params::default(), "Every parameter with its default (`dffp params`).";
+        SLIDERS: "ParamInfo[]" = slider_params(), "The lab's sliders.";
+        THESIS: "ThesisFigures" = thesis_figures(), "The thesis's published figures.";
+        CANONICAL: "string[]" = CANONICAL, "Table 5.1's scenarios, in order.";
+        TABLE_5_2_SIZES: "number[]" = random_sizes(), "Table 5.2's drone counts.";
+        SWEEP_MISSIONS: "string[]" = SWEEP_MISSIONS, "The sweep's missions, in order.";
+        TABLE_4_1_GRID: "SweepGrid" = SweepGrid::default(), "Table 4.1's grid, the sweep's default.";
+        NUMERIC_FIELDS: "string[]" = NUMERIC_FIELDS, "The numeric fields of a report that the statistics and the CSV read, in order.";
+        SUMMARY_WIDTH: "number" = SUMMARY_WIDTH, "Numbers per summary in the core's flat form.";
+        INTERVAL: "string" = INTERVAL, "How the statistics' intervals are computed.";
+        RUNS_CSV_HEADER: "string" = header, "The runs CSV's header line, as the core writes it.";
+        TRAJECTORY_EVERY_S: "number" = TRAJECTORY_EVERY_S, "Seconds between two trajectory rows, by default.";
+        MAX_SEEDS: "number" = MAX_SEEDS, "Most seeds per cell.";
+        MAX_SETTINGS: "number" = MAX_SETTINGS, "Most settings per sweep.";
+        MAX_AXIS_VALUES: "number" = MAX_AXIS_VALUES, "Most values per grid axis.";
+        MAX_SIZES: "number" = MAX_SIZES, "Most drone counts per table 5.2.";
+        GRID_FORMAT: "string" = GRID_FORMAT, "A grid file's format tag.";
+    }
+    .join("\n\n")
 }
 
 #[test]

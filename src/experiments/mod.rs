@@ -2,18 +2,26 @@
 //! FFP and D-FFP), table 5.2 (random missions) and the table 4.1 tuning sweep (324 missions).
 //!
 //! - [`thesis`]: the published figures, to print beside ours.
-//! - [`sweep`]: the grid of D-FFP settings, run on every core, ranked.
+//! - [`sweep`]: the grid of D-FFP settings, run on every core, ranked; [`grid`]: a grid the user
+//!   sets (a file, ranges and steps).
+//! - [`stats`]: several seeds per cell (mean, spread, interval, worst case).
+//! - [`plan`]: one experiment as units of work, so that the command line's threads and the
+//!   page's workers split it the same way and assemble the same object.
+//! - [`headline`]: table 5.1's means and headline, from one seed or several.
 //! - [`text`]: the tables as the command line prints them.
 
+pub mod grid;
+pub mod headline;
+pub mod plan;
+pub mod stats;
 pub mod sweep;
 pub mod text;
 pub mod thesis;
 
 use crate::error::{Error, Result};
 use crate::params::Params;
-use crate::protocol::Protocol;
-use crate::scenario::{builtin, random, Scenario};
-use crate::sim::{baseline_time, run_with_baseline, RunReport};
+use crate::scenario::{builtin, Scenario};
+use crate::sim::RunReport;
 
 pub use thesis::{ThesisRow, THESIS_TABLE_5_1, THESIS_TABLE_5_2};
 
@@ -27,29 +35,64 @@ pub(crate) fn canonical(name: &str) -> Result<Scenario> {
 
 /// Table 5.1 on this model: for each canonical scenario, runs under none, FFP and D-FFP.
 pub fn table(params: &Params, seed: u64) -> Result<Vec<RunReport>> {
-    let mut out = Vec::new();
-    for name in CANONICAL {
-        let s = canonical(name)?;
-        let base = baseline_time(&s, params, seed)?;
-        for p in Protocol::ALL {
-            out.push(run_with_baseline(&s, p, params, seed, base)?);
-        }
-    }
-    Ok(out)
+    plan::Plan::single(plan::Kind::Table, params, seed)?.runs(1)
 }
 
 /// The drone counts of table 5.2.
-pub fn random_sizes() -> impl Iterator<Item = usize> {
-    THESIS_TABLE_5_2.iter().map(|r| r.0)
+pub fn random_sizes() -> Vec<usize> {
+    THESIS_TABLE_5_2.iter().map(|r| r.0).collect()
 }
 
 /// Table 5.2 on this model: D-FFP random missions of 10, 25 and 50 drones from one seed.
 pub fn random_table(params: &Params, seed: u64) -> Result<Vec<RunReport>> {
-    let mut out = Vec::new();
-    for n in random_sizes() {
-        let s = random::generate(n, seed)?;
-        let base = baseline_time(&s, params, seed)?;
-        out.push(run_with_baseline(&s, Protocol::Dffp, params, seed, base)?);
+    plan::Plan::single(plan::Kind::Random, params, seed)?.runs(1)
+}
+
+/// Runs `f` for each of `0..n` on `threads` threads, in contiguous chunks; the results come back
+/// in index order whatever the thread count. One thread runs here without spawning (the
+/// browser's case: a worker has no threads).
+pub fn parallel<T: Send>(
+    n: usize,
+    threads: usize,
+    f: impl Fn(usize) -> Result<T> + Sync,
+) -> Result<Vec<T>> {
+    let threads = threads.clamp(1, n.max(1));
+    if threads == 1 || cfg!(target_arch = "wasm32") {
+        return (0..n).map(f).collect();
+    }
+    spread(n, threads, &f)
+}
+
+/// [`parallel`]'s threads: not in the WebAssembly build, where a worker has none (and the
+/// thread code would cost the page 4 KB).
+#[cfg(target_arch = "wasm32")]
+fn spread<T: Send>(n: usize, _: usize, f: &(impl Fn(usize) -> Result<T> + Sync)) -> Result<Vec<T>> {
+    (0..n).map(f).collect()
+}
+
+#[cfg(not(target_arch = "wasm32"))]
+fn spread<T: Send>(
+    n: usize,
+    threads: usize,
+    f: &(impl Fn(usize) -> Result<T> + Sync),
+) -> Result<Vec<T>> {
+    let chunk = n.div_ceil(threads);
+    let parts: Vec<Result<Vec<T>>> = std::thread::scope(|s| {
+        let handles: Vec<_> = (0..n)
+            .step_by(chunk)
+            .map(|from| s.spawn(move || (from..(from + chunk).min(n)).map(f).collect()))
+            .collect();
+        handles
+            .into_iter()
+            .map(|h| {
+                h.join()
+                    .unwrap_or_else(|_| Err(Error::new("an experiment thread failed")))
+            })
+            .collect()
+    });
+    let mut out = Vec::with_capacity(n);
+    for p in parts {
+        out.extend(p?);
     }
     Ok(out)
 }

@@ -1,8 +1,10 @@
 //! The table 4.1 tuning sweep: a grid of D-FFP settings, each flown on the four two-drone
 //! missions, ranked safe-first by total overhead. Runs on every core natively; in the browser
-//! each worker runs its share serially ([`run_settings`] with one thread never spawns).
+//! each worker runs its share serially ([`run_settings`] with one thread never spawns). With
+//! several seeds each setting flies every mission once per seed ([`SweepStats`]).
 
-use super::canonical;
+use super::stats::{flat_column, flat_completed, flat_numbers, share, Summary};
+use super::{canonical, parallel};
 use crate::error::{Error, Result};
 use crate::params::{DffpParams, Params};
 use crate::protocol::Protocol;
@@ -130,75 +132,262 @@ impl SweepGrid {
     }
 }
 
-/// The sweep's missions with their baselines, computed once for the whole grid.
-pub fn missions(params: &Params, seed: u64) -> Result<Vec<(Scenario, Option<f64>)>> {
+/// One mission of the sweep with its no-avoidance baselines, one per seed, computed once for
+/// the whole grid (in the page, once and handed to every worker).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Mission {
+    /// The scenario.
+    pub scenario: Scenario,
+    /// Its baseline time for each seed, s.
+    pub baselines: Vec<Option<f64>>,
+}
+
+/// The sweep's missions with their baselines for each of `seeds`.
+pub fn missions(params: &Params, seeds: &[u64]) -> Result<Vec<Mission>> {
     SWEEP_MISSIONS
         .iter()
         .map(|n| {
-            let s = canonical(n)?;
-            let b = baseline_time(&s, params, seed)?;
-            Ok((s, b))
+            let scenario = canonical(n)?;
+            let baselines = seeds
+                .iter()
+                .map(|&seed| baseline_time(&scenario, params, seed))
+                .collect::<Result<Vec<_>>>()?;
+            Ok(Mission {
+                scenario,
+                baselines,
+            })
         })
         .collect()
 }
 
+/// The sweep's missions with baselines already known (`baselines[mission][seed]`, as
+/// [`missions`] computed them elsewhere: in the page, another worker).
+pub fn missions_with(baselines: &[Vec<Option<f64>>]) -> Result<Vec<Mission>> {
+    if baselines.len() != SWEEP_MISSIONS.len() {
+        return Err(Error::field(
+            "baselines",
+            format!(
+                "one list per mission ({}) (got {})",
+                SWEEP_MISSIONS.len(),
+                baselines.len()
+            ),
+        ));
+    }
+    SWEEP_MISSIONS
+        .iter()
+        .zip(baselines)
+        .map(|(n, b)| {
+            Ok(Mission {
+                scenario: canonical(n)?,
+                baselines: b.clone(),
+            })
+        })
+        .collect()
+}
+
+/// A setting's figures over several seeds (`--seeds N`).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, TS)]
+#[serde(deny_unknown_fields)]
+pub struct SweepStats {
+    /// The total overhead of each seed (the sum over the missions), summarised over the seeds, s.
+    pub total_overhead_s: Summary,
+    /// The smallest separation of each seed (over the missions), summarised over the seeds, m.
+    pub min_separation_m: Summary,
+    /// The smallest separation of any run, m: the worst case.
+    pub worst_min_separation_m: Option<f64>,
+    /// Runs (missions x seeds) below the collision distance.
+    pub below_collision_runs: usize,
+    /// below_collision_runs / runs.
+    pub below_collision_share: f64,
+}
+
 /// One setting's missions.
-#[derive(Debug, Clone, PartialEq, Serialize, TS)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, TS)]
+#[serde(deny_unknown_fields)]
 pub struct SweepRow {
     /// The setting.
     pub setting: Setting,
-    /// Sum of the overheads, s (null if a mission did not complete).
+    /// Sum of the overheads, s (null if a mission did not complete); with several seeds, the
+    /// mean over the seeds of that sum.
     pub total_overhead_s: Option<f64>,
-    /// Smallest separation over the missions, m.
+    /// Smallest separation over the missions (and the seeds), m.
     pub min_separation_m: Option<f64>,
-    /// Every mission completed and stayed at or above the collision distance.
+    /// Every mission completed and stayed at or above the collision distance (with every seed).
     pub safe: bool,
-    /// The runs, in [`SWEEP_MISSIONS`] order.
+    /// With `seeds`: the spread over the seeds.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[ts(optional)]
+    pub stats: Option<SweepStats>,
+    /// The runs, in [`SWEEP_MISSIONS`] order (and, with several seeds, seed order within each).
     pub runs: Vec<RunReport>,
 }
 
-/// Flies one setting on the sweep's missions.
+/// Flies one setting on the sweep's missions with each of `seeds` (the missions' baselines are
+/// in that seed order); `seeded` adds the statistics.
+#[inline(never)]
 pub fn run_setting(
     setting: Setting,
-    missions: &[(Scenario, Option<f64>)],
+    missions: &[Mission],
     params: &Params,
-    seed: u64,
+    seeds: &[u64],
+    seeded: bool,
 ) -> Result<SweepRow> {
     let p = setting.apply(params);
-    let mut runs = Vec::new();
-    for (s, base) in missions {
-        runs.push(run_with_baseline(s, Protocol::Dffp, &p, seed, *base)?);
+    let mut runs = Vec::with_capacity(missions.len() * seeds.len());
+    for m in missions {
+        for (k, &seed) in seeds.iter().enumerate() {
+            let base = m.baselines.get(k).copied().flatten();
+            runs.push(run_with_baseline(
+                &m.scenario,
+                Protocol::Dffp,
+                &p,
+                seed,
+                base,
+            )?);
+        }
     }
-    let total = runs
-        .iter()
-        .map(|r| r.overhead_s)
-        .sum::<Option<f64>>()
-        .map(round6);
-    let min = runs
-        .iter()
-        .filter_map(|r| r.min_separation_m)
-        .reduce(f64::min);
-    let cd = params.metrics.collision_distance_m;
-    let safe = runs
-        .iter()
-        .all(|r| r.completed && r.min_separation_m.is_none_or(|m| m >= cd));
+    let f = row_figures(
+        &flat_numbers(&runs),
+        seeds.len(),
+        params.metrics.collision_distance_m,
+        seeded,
+    );
     Ok(SweepRow {
         setting,
-        total_overhead_s: total,
-        min_separation_m: min,
-        safe,
+        total_overhead_s: f.total_overhead_s,
+        min_separation_m: f.min_separation_m,
+        safe: f.safe,
+        stats: f.stats,
         runs,
     })
 }
 
-/// Orders sweep rows: safe settings first by least total overhead, then the rest likewise.
-/// Stable, so equal rows keep grid order and the ranking is the same however it was computed.
-pub fn rank(rows: &mut [SweepRow]) {
-    rows.sort_by(|a, b| {
-        let key = |r: &SweepRow| (!r.safe, r.total_overhead_s.unwrap_or(f64::INFINITY));
+/// A sweep row's figures, from its runs' numbers.
+#[derive(Debug, Clone, PartialEq, Serialize, TS)]
+pub struct RowFigures {
+    /// See [`SweepRow::total_overhead_s`].
+    pub total_overhead_s: Option<f64>,
+    /// See [`SweepRow::min_separation_m`].
+    pub min_separation_m: Option<f64>,
+    /// See [`SweepRow::safe`].
+    pub safe: bool,
+    /// See [`SweepRow::stats`].
+    #[serde(skip_serializing_if = "Option::is_none")]
+    #[ts(optional)]
+    pub stats: Option<SweepStats>,
+}
+
+impl RowFigures {
+    /// As numbers for the page (NaN for null): total_overhead_s, min_separation_m, safe (1 or
+    /// 0), then with stats: the total's and the minimum's [`Summary::to_flat`],
+    /// worst_min_separation_m, below_collision_runs, below_collision_share.
+    pub fn to_flat(&self) -> Vec<f64> {
+        let f = |v: Option<f64>| v.unwrap_or(f64::NAN);
+        let mut v = vec![
+            f(self.total_overhead_s),
+            f(self.min_separation_m),
+            if self.safe { 1.0 } else { 0.0 },
+        ];
+        if let Some(st) = &self.stats {
+            st.total_overhead_s.to_flat(&mut v);
+            st.min_separation_m.to_flat(&mut v);
+            v.extend([
+                f(st.worst_min_separation_m),
+                st.below_collision_runs as f64,
+                st.below_collision_share,
+            ]);
+        }
+        v
+    }
+}
+
+/// The figures of a setting's runs in `flat` ([`flat_numbers`], missions in order and the
+/// `seeds` seeds within each). The command line and the page (whose workers hand over their
+/// runs' numbers) both come here.
+pub fn row_figures(flat: &[f64], seeds: usize, cd: f64, seeded: bool) -> RowFigures {
+    let overheads = flat_column(flat, "overhead_s");
+    let mins = flat_column(flat, "min_separation_m");
+    let completed = flat_completed(flat);
+    let ns = seeds.max(1);
+    // Per seed (runs are mission-major, so run i is seed i % ns): the total overhead (null once
+    // a mission did not complete) and the smallest separation. Plain loops: iterator adapters
+    // here cost the page's WebAssembly 2 KB.
+    let mut totals: Vec<Option<f64>> = vec![Some(0.0); ns];
+    let mut per_seed_min: Vec<Option<f64>> = vec![None; ns];
+    let (mut min, mut safe, mut below_runs) = (None, true, 0);
+    for (i, (o, m)) in overheads.iter().zip(&mins).enumerate() {
+        let k = i % ns;
+        if let Some(t) = totals.get_mut(k) {
+            *t = match (*t, *o) {
+                (Some(t), Some(o)) => Some(t + o),
+                _ => None,
+            };
+        }
+        if let Some(m) = *m {
+            min = Some(min.map_or(m, |x: f64| x.min(m)));
+            if let Some(p) = per_seed_min.get_mut(k) {
+                *p = Some(p.map_or(m, |x: f64| x.min(m)));
+            }
+            if m < cd {
+                below_runs += 1;
+                safe = false;
+            }
+        }
+        if completed.get(i) != Some(&true) {
+            safe = false;
+        }
+    }
+    let (total, stats) = if seeded {
+        let total = Summary::of(&totals);
+        let st = SweepStats {
+            total_overhead_s: total,
+            min_separation_m: Summary::of(&per_seed_min),
+            worst_min_separation_m: min,
+            below_collision_runs: below_runs,
+            below_collision_share: share(below_runs, mins.len()),
+        };
+        (
+            (total.missing == 0).then_some(total.mean).flatten(),
+            Some(st),
+        )
+    } else {
+        (totals.first().copied().flatten().map(round6), None)
+    };
+    RowFigures {
+        total_overhead_s: total,
+        min_separation_m: min,
+        safe,
+        stats,
+    }
+}
+
+/// The ranking: the indices of rows given as (safe, total overhead) keys, best first. Safe
+/// settings come first by least total overhead (none, a mission that did not complete, last),
+/// then the rest likewise; a stable sort, so equal keys keep grid order and the ranking is the
+/// same however the rows were computed. (The page sorts its rows the same way, in
+/// www/src/experiments/run.ts: `Array.prototype.sort` is stable too; an e2e test compares.)
+pub fn rank_order(keys: &[(bool, Option<f64>)]) -> Vec<usize> {
+    let key = |k: usize| {
+        let (safe, total) = keys.get(k).copied().unwrap_or((false, None));
+        (!safe, total.unwrap_or(f64::INFINITY))
+    };
+    let mut order: Vec<usize> = (0..keys.len()).collect();
+    order.sort_by(|&a, &b| {
         let (ka, kb) = (key(a), key(b));
         ka.0.cmp(&kb.0).then(ka.1.total_cmp(&kb.1))
     });
+    order
+}
+
+/// Orders sweep rows by [`rank_order`].
+pub fn rank(rows: &mut Vec<SweepRow>) {
+    let keys: Vec<(bool, Option<f64>)> =
+        rows.iter().map(|r| (r.safe, r.total_overhead_s)).collect();
+    let mut slots: Vec<Option<SweepRow>> = std::mem::take(rows).into_iter().map(Some).collect();
+    *rows = rank_order(&keys)
+        .into_iter()
+        .filter_map(|k| slots.get_mut(k).and_then(Option::take))
+        .collect();
 }
 
 /// The cores to use: all that the machine offers.
@@ -212,62 +401,48 @@ pub fn default_threads() -> usize {
 /// whatever the thread count (one thread runs here, without spawning: the browser's case).
 pub fn run_settings(
     settings: &[Setting],
-    missions: &[(Scenario, Option<f64>)],
+    missions: &[Mission],
     params: &Params,
-    seed: u64,
+    seeds: &[u64],
+    seeded: bool,
     threads: usize,
 ) -> Result<Vec<SweepRow>> {
-    let threads = threads.clamp(1, settings.len().max(1));
-    let one = |part: &[Setting]| -> Result<Vec<SweepRow>> {
-        part.iter()
-            .map(|&st| run_setting(st, missions, params, seed))
-            .collect()
-    };
-    if threads == 1 {
-        return one(settings);
-    }
-    let chunk = settings.len().div_ceil(threads);
-    let parts: Vec<Result<Vec<SweepRow>>> = std::thread::scope(|s| {
-        let handles: Vec<_> = settings
-            .chunks(chunk)
-            .map(|part| s.spawn(move || one(part)))
-            .collect();
-        handles
-            .into_iter()
-            .map(|h| {
-                h.join()
-                    .unwrap_or_else(|_| Err(Error::new("a sweep thread failed")))
-            })
-            .collect()
-    });
-    let mut rows = Vec::with_capacity(settings.len());
-    for p in parts {
-        rows.extend(p?);
-    }
-    Ok(rows)
+    parallel(settings.len(), threads, |k| match settings.get(k) {
+        Some(&st) => run_setting(st, missions, params, seeds, seeded),
+        None => Err(Error::new("sweep: setting out of range")),
+    })
 }
 
 /// A whole sweep's result, as `dffp sweep --json` prints it.
-#[derive(Debug, Clone, Serialize, TS)]
+#[derive(Debug, Clone, PartialEq, Serialize, TS)]
 pub struct SweepResult {
-    /// Missions flown (settings x missions).
+    /// Missions flown (settings x missions x seeds).
     pub missions: usize,
     /// Wall time, s (0 where it is not measured).
     pub wall_time_s: f64,
     /// Settings that keep every mission at or above the collision distance.
     pub safe_settings: usize,
+    /// With `seeds`: the seeds each setting flew.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    #[ts(optional, type = "number[]")]
+    pub seeds: Option<Vec<u64>>,
     /// Every setting, ranked.
     pub ranked: Vec<SweepRow>,
 }
 
 impl SweepResult {
-    /// Ranks `rows` and counts the safe ones.
-    pub fn from_rows(mut rows: Vec<SweepRow>, wall_time_s: f64) -> SweepResult {
+    /// Ranks `rows` and counts the safe ones; `seeds` when flown with `--seeds`.
+    pub fn from_rows(
+        mut rows: Vec<SweepRow>,
+        wall_time_s: f64,
+        seeds: Option<Vec<u64>>,
+    ) -> SweepResult {
         rank(&mut rows);
         SweepResult {
             missions: rows.iter().map(|r| r.runs.len()).sum(),
             wall_time_s,
             safe_settings: rows.iter().filter(|r| r.safe).count(),
+            seeds,
             ranked: rows,
         }
     }
@@ -283,7 +458,8 @@ impl SweepResult {
     }
 }
 
-/// The whole sweep of `grid` on `threads` threads, ranked.
+/// The whole sweep of `grid` with one seed on `threads` threads, in grid order (rank them with
+/// [`SweepResult::from_rows`]).
 pub fn sweep(
     grid: &SweepGrid,
     params: &Params,
@@ -291,8 +467,8 @@ pub fn sweep(
     threads: usize,
 ) -> Result<Vec<SweepRow>> {
     grid.validate(params)?;
-    let missions = missions(params, seed)?;
-    run_settings(&grid.settings(), &missions, params, seed, threads)
+    let missions = missions(params, &[seed])?;
+    run_settings(&grid.settings(), &missions, params, &[seed], false, threads)
 }
 
 #[cfg(test)]
@@ -337,17 +513,47 @@ mod tests {
     }
 
     #[test]
+    fn ranking_is_stable_and_safe_first() {
+        let keys = [
+            (false, Some(1.0)),
+            (true, Some(5.0)),
+            (true, None),
+            (true, Some(3.0)),
+            (false, None),
+            (true, Some(3.0)),
+            (false, Some(0.5)),
+        ];
+        assert_eq!(rank_order(&keys), vec![3, 5, 1, 2, 6, 0, 4]);
+        assert_eq!(rank_order(&[]), Vec::<usize>::new());
+        // Against the standard library's stable sort on many keys.
+        let keys: Vec<(bool, Option<f64>)> = (0..1000u32)
+            .map(|k| {
+                (
+                    k % 3 != 0,
+                    (k % 7 != 0).then(|| f64::from((k * 7919) % 101)),
+                )
+            })
+            .collect();
+        let mut want: Vec<usize> = (0..keys.len()).collect();
+        want.sort_by(|&a, &b| {
+            let f = |k: usize| (!keys[k].0, keys[k].1.unwrap_or(f64::INFINITY));
+            f(a).0.cmp(&f(b).0).then(f(a).1.total_cmp(&f(b).1))
+        });
+        assert_eq!(rank_order(&keys), want);
+    }
+
+    #[test]
     fn threads_do_not_change_the_rows() {
         let p = Params::default();
-        let m = missions(&p, 5).unwrap();
+        let m = missions(&p, &[5]).unwrap();
         let g = SweepGrid {
             fr_dist: vec![50.0, 70.0],
             alpha: vec![30.0],
             dir_factor: vec![4.0, 6.0],
             dir_ratio: vec![0.2],
         };
-        let one = run_settings(&g.settings(), &m, &p, 5, 1).unwrap();
-        let three = run_settings(&g.settings(), &m, &p, 5, 3).unwrap();
+        let one = run_settings(&g.settings(), &m, &p, &[5], false, 1).unwrap();
+        let three = run_settings(&g.settings(), &m, &p, &[5], false, 3).unwrap();
         assert_eq!(one, three);
         assert_eq!(one.len(), 4);
     }

@@ -1,8 +1,11 @@
 //! The experiments as the command line prints them: plain-text tables beside the thesis's
 //! figures. Here rather than in the CLI so that tests (and any other front end) can use them.
 
+use super::headline::{cell_figures, table_headline, TableHeadline};
+use super::plan::Output;
+use super::stats::{SeededResult, Summary};
 use super::sweep::{SweepResult, SWEEP_MISSIONS};
-use super::thesis::{thesis_overhead_cut_pct, ThesisRow, THESIS_TABLE_5_1, THESIS_TABLE_5_2};
+use super::thesis::{ThesisRow, THESIS_TABLE_5_1, THESIS_TABLE_5_2};
 use super::{mean_min_separation, CANONICAL};
 use crate::sim::RunReport;
 
@@ -55,36 +58,6 @@ fn cell(r: &RunReport) -> String {
     }
 }
 
-/// The means of table 5.1 on this model: (baseline, FFP overhead, FFP min, D-FFP overhead,
-/// D-FFP min), or `None` when some run did not complete.
-pub fn table_means(runs: &[RunReport]) -> Option<[f64; 5]> {
-    let mut sums = [0.0f64; 5];
-    let rows: Vec<&[RunReport]> = runs.chunks(3).collect();
-    if rows.is_empty() {
-        return None;
-    }
-    for row in &rows {
-        let [none, ffp, dffp] = row else { return None };
-        let values = [
-            none.mission_time_s?,
-            ffp.overhead_s?,
-            ffp.min_separation_m?,
-            dffp.overhead_s?,
-            dffp.min_separation_m?,
-        ];
-        for (s, v) in sums.iter_mut().zip(values) {
-            *s += v / rows.len() as f64;
-        }
-    }
-    Some(sums)
-}
-
-/// D-FFP's cut of the mean time overhead against FFP on this model, %: the thesis's headline.
-pub fn overhead_cut_pct(runs: &[RunReport]) -> Option<f64> {
-    let m = table_means(runs)?;
-    (m[1] > 0.0).then(|| 100.0 * (1.0 - m[3] / m[1]))
-}
-
 /// Table 5.1 (`dffp table`): `runs` as [`super::table`] returns them, none/FFP/D-FFP per scenario.
 pub fn table_5_1(runs: &[RunReport], seed: u64, collision_distance_m: f64) -> String {
     let mut lines = vec![
@@ -107,10 +80,21 @@ pub fn table_5_1(runs: &[RunReport], seed: u64, collision_distance_m: f64) -> St
             row.dffp_min_m
         ));
     }
+    let h = table_headline(&cell_figures(
+        &Output::Runs(runs.to_vec()),
+        collision_distance_m,
+    ));
+    lines.extend(headline_lines(&h, collision_distance_m));
+    lines.join("\n")
+}
+
+/// Table 5.1's mean row, headline and below-the-distance line.
+fn headline_lines(h: &TableHeadline, collision_distance_m: f64) -> Vec<String> {
+    let mut lines = Vec::new();
     let t = |f: fn(&ThesisRow) -> f64| {
         THESIS_TABLE_5_1.iter().map(f).sum::<f64>() / CANONICAL.len() as f64
     };
-    match table_means(runs) {
+    match h.means {
         Some(m) => {
             lines.push(format!(
                 "{:<8} {:>7.2} | {:>7.2} {:>7.2} | {:>7.2} {:>7.2} | {:>6.2} | {:>7.2} {:>7.2} | {:>7.2} {:>7.2}",
@@ -128,24 +112,98 @@ pub fn table_5_1(runs: &[RunReport], seed: u64, collision_distance_m: f64) -> St
             ));
             lines.push(format!(
                 "D-FFP cuts the mean overhead by {} % here ({:.1} % in the thesis).",
-                opt(overhead_cut_pct(runs), 0, 1),
-                thesis_overhead_cut_pct()
+                opt(h.overhead_cut_pct, 0, 1),
+                h.thesis_overhead_cut_pct
             ));
         }
         None => lines.push("mean: not every run completed (DNF), so no mean row.".to_string()),
     }
-    let below: Vec<String> = runs
-        .iter()
-        .filter(|r| {
-            r.protocol != "none" && r.min_separation_m.is_some_and(|m| m < collision_distance_m)
-        })
-        .map(|r| format!("{} {}", r.scenario, r.protocol))
-        .collect();
-    if !below.is_empty() {
+    if !h.below.is_empty() {
         lines.push(format!(
             "Below the {collision_distance_m} m collision distance: {} (see `dffp sweep` for settings that are not).",
-            below.join(", ")
+            h.below.join(", ")
         ));
+    }
+    lines
+}
+
+/// `mean ± half-width` of a summary (the mean alone with one value, `-` with none), and how
+/// many runs gave no value.
+pub fn mean_ci(s: Option<&Summary>, prec: usize) -> String {
+    let Some(s) = s else { return "-".to_string() };
+    let mut out = match (s.mean, s.ci95) {
+        (Some(m), Some([lo, hi])) => format!("{m:.prec$} ± {:.prec$}", (hi - lo) / 2.0),
+        (Some(m), None) => format!("{m:.prec$}"),
+        _ => "-".to_string(),
+    };
+    if s.missing > 0 {
+        out.push_str(&format!(" ({} DNF)", s.missing));
+    }
+    out
+}
+
+/// A result with several seeds (`--seeds N`): one line per cell with the mean and the 95 %
+/// interval's half-width of overhead and minimum separation, the spread, the worst case and
+/// the share below the collision distance; for table 5.1, its headline on the means.
+pub fn seeded(title: &str, r: &SeededResult, table_5_1: bool) -> String {
+    let cd = r.collision_distance_m;
+    let (first, last) = (
+        r.seeds.first().copied().unwrap_or(0),
+        r.seeds.last().copied().unwrap_or(0),
+    );
+    let mut lines = vec![
+        format!(
+            "{title}, {} seeds ({first} to {last}): mean ± half-width of the {}",
+            r.seeds.len(),
+            r.interval
+        ),
+        format!(
+            "{:<10} {:<8} {:>4}  {:<24} {:>7}  {:<24} {:>7} {:>8} {:>9}",
+            "scenario",
+            "protocol",
+            "runs",
+            "overhead s",
+            "sd",
+            "min separation m",
+            "sd",
+            "worst m",
+            format!("< {cd} m")
+        ),
+    ];
+    for c in &r.cells {
+        let sd = |f: &str| opt(c.stat(f).and_then(|s| s.sd), 7, 2);
+        lines.push(format!(
+            "{:<10} {:<8} {:>4}  {:<24} {}  {:<24} {} {} {:>8.1}%",
+            c.scenario,
+            c.protocol,
+            c.runs.len(),
+            mean_ci(c.stat("overhead_s"), 2),
+            sd("overhead_s"),
+            mean_ci(c.stat("min_separation_m"), 2),
+            sd("min_separation_m"),
+            opt(c.worst_min_separation_m, 8, 2),
+            100.0 * c.below_collision_share
+        ));
+    }
+    if table_5_1 {
+        let h = table_headline(&cell_figures(&Output::Seeded(r.clone()), cd));
+        if let Some(m) = h.means {
+            lines.push(format!(
+                "Means of the means: FFP overhead {:.2} s, min {:.2} m; D-FFP overhead {:.2} s, min {:.2} m.",
+                m[1], m[2], m[3], m[4]
+            ));
+        }
+        lines.push(format!(
+            "D-FFP cuts the mean overhead by {} % here ({:.1} % in the thesis).",
+            opt(h.overhead_cut_pct, 0, 1),
+            h.thesis_overhead_cut_pct
+        ));
+        if !h.below.is_empty() {
+            lines.push(format!(
+                "Below {cd} m with some seed: {}.",
+                h.below.join(", ")
+            ));
+        }
     }
     lines.join("\n")
 }
@@ -181,9 +239,14 @@ pub fn table_5_2(runs: &[RunReport], seed: u64) -> String {
 /// The sweep, ranked (`dffp sweep`), its first `top` rows.
 pub fn sweep(result: &SweepResult, top: usize, collision_distance_m: f64) -> String {
     let settings = result.ranked.len();
+    let seeds = result
+        .seeds
+        .as_ref()
+        .map(|s| format!(" x {} seeds", s.len()))
+        .unwrap_or_default();
     let mut lines = vec![
         format!(
-            "Sweep of table 4.1: {settings} settings x {} missions = {} missions in {:.2} s wall time (ArduSim: 12.3 h).",
+            "Sweep: {settings} settings x {} missions{seeds} = {} missions in {:.2} s wall time (table 4.1's 324 took ArduSim 12.3 h).",
             SWEEP_MISSIONS.len(),
             result.missions,
             result.wall_time_s
@@ -192,22 +255,46 @@ pub fn sweep(result: &SweepResult, top: usize, collision_distance_m: f64) -> Str
             "{} settings keep all four missions at or above {collision_distance_m} m. Ranked by total overhead:",
             result.safe_settings
         ),
-        "rank  fr_dist  alpha  dir_factor  dir_ratio  total ST s  min sep m  safe   CR90 / SD45 / OD45 / HO ST s".to_string(),
     ];
-    for (k, r) in result.ranked.iter().take(top).enumerate() {
-        let per: Vec<String> = r.runs.iter().map(|m| opt(m.overhead_s, 0, 2)).collect();
+    if let Some(seeds) = &result.seeds {
         lines.push(format!(
-            "{:>4} {:>8} {:>6} {:>11} {:>10} {} {} {:>5}   {}",
+            "{} seeds per mission: total ST is the mean over the seeds ± the half-width of its {}; min sep is the worst run.",
+            seeds.len(),
+            super::stats::INTERVAL
+        ));
+        lines.push("rank  fr_dist  alpha  dir_factor  dir_ratio  total ST s           min sep m  safe  below".to_string());
+    } else {
+        lines.push("rank  fr_dist  alpha  dir_factor  dir_ratio  total ST s  min sep m  safe   CR90 / SD45 / OD45 / HO ST s".to_string());
+    }
+    for (k, r) in result.ranked.iter().take(top).enumerate() {
+        let head = format!(
+            "{:>4} {:>8} {:>6} {:>11} {:>10}",
             k + 1,
             r.setting.fr_dist,
             r.setting.alpha,
             r.setting.dir_factor,
-            r.setting.dir_ratio,
-            opt(r.total_overhead_s, 11, 2),
-            opt(r.min_separation_m, 10, 2),
-            if r.safe { "yes" } else { "no" },
-            per.join(" / ")
-        ));
+            r.setting.dir_ratio
+        );
+        let safe = if r.safe { "yes" } else { "no" };
+        lines.push(match &r.stats {
+            Some(st) => format!(
+                "{head}  {:<20} {} {:>5} {:>5.1}%",
+                mean_ci(Some(&st.total_overhead_s), 2),
+                opt(r.min_separation_m, 9, 2),
+                safe,
+                100.0 * st.below_collision_share
+            ),
+            None => {
+                let per: Vec<String> = r.runs.iter().map(|m| opt(m.overhead_s, 0, 2)).collect();
+                format!(
+                    "{head} {} {} {:>5}   {}",
+                    opt(r.total_overhead_s, 11, 2),
+                    opt(r.min_separation_m, 10, 2),
+                    safe,
+                    per.join(" / ")
+                )
+            }
+        });
     }
     if let Some((k, r)) = result.thesis_rank() {
         let s = r.setting;

@@ -2,9 +2,10 @@
 //! this crate is fitted to them.
 
 use serde::Serialize;
+use ts_rs::TS;
 
 /// One row of the thesis's table 5.1 (ArduSim, 2 drones).
-#[derive(Debug, Clone, Copy, Serialize)]
+#[derive(Debug, Clone, Copy, Serialize, TS)]
 pub struct ThesisRow {
     /// Scenario name.
     pub scenario: &'static str,

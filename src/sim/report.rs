@@ -6,7 +6,7 @@ use crate::error::Result;
 use crate::params::Params;
 use crate::protocol::Protocol;
 use crate::scenario::Scenario;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 use ts_rs::TS;
 
 impl World {
@@ -62,8 +62,9 @@ pub fn round6(x: f64) -> f64 {
     (x * 1e6).round() / 1e6
 }
 
-/// The figures of one run, exactly what `dffp run --json` and `dffp.run()` print.
-#[derive(Debug, Clone, PartialEq, Serialize, TS)]
+/// The figures of one run, exactly what `dffp run --json` and `dffp.run()` print (read back
+/// when the page hands a worker's runs to the core to assemble or export).
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize, TS)]
 pub struct RunReport {
     /// Scenario name.
     pub scenario: String,
@@ -88,7 +89,7 @@ pub struct RunReport {
 }
 
 /// One drone's figures.
-#[derive(Debug, Clone, PartialEq, Serialize, TS)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, TS)]
 pub struct DroneReport {
     /// Drone id.
     pub id: String,
@@ -113,6 +114,9 @@ pub fn run(
 }
 
 /// The no-avoidance mission time of `scenario`, s (None if even that does not complete).
+// Not inlined: the experiments call it from several places, and each inlined copy of a whole
+// run would add kilobytes to the page's WebAssembly.
+#[inline(never)]
 pub fn baseline_time(scenario: &Scenario, params: &Params, seed: u64) -> Result<Option<f64>> {
     let mut w = World::new(scenario, Protocol::None, params, seed)?;
     w.run_to_end();
@@ -120,6 +124,7 @@ pub fn baseline_time(scenario: &Scenario, params: &Params, seed: u64) -> Result<
 }
 
 /// As [`run`], with the baseline already known.
+#[inline(never)]
 pub fn run_with_baseline(
     scenario: &Scenario,
     protocol: Protocol,

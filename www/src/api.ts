@@ -6,13 +6,13 @@ import type { Clock } from './clock';
 import { core } from './core';
 import { errorText, showError } from './errors';
 import type { Fuzzer } from './fuzz';
-import { STATE, STATUS, type Params, type RunReport, type Scenario, type ScenarioInfo } from './types';
+import { SCENARIOS, STATE, STATUS, type Params, type RunReport, type Scenario, type ScenarioInfo } from './types';
 
 export function makeApi(app: App, clock: Clock, fuzzer: () => Fuzzer | null) {
   return {
     version: core.version(),
     /** The built-in scenarios: [{name, description, drones}]. */
-    scenarios: () => core.scenarios() as ScenarioInfo[],
+    scenarios: (): ScenarioInfo[] => structuredClone(SCENARIOS),
     /** `dffp run --json` in a worker: {scenario, protocol?, params?, seed?, drones?}. */
     run: (req: unknown) => app.pool.call('run', { request: req }) as Promise<RunReport>,
     lab: {

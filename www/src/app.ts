@@ -13,7 +13,7 @@ import { Pool, Cancelled } from './workers';
 import { SeparationChart } from './charts';
 import { Sliders, scenarioButtons } from './controls';
 import { renderMetrics } from './metrics';
-import { STATE, STATUS, type ParamInfo, type Params, type ProtocolName, type Scenario, type ScenarioInfo } from './types';
+import { DEFAULT_PARAMS, SCENARIOS, SLIDERS, STATE, STATUS, type Params, type ProtocolName, type Scenario } from './types';
 
 /** The pane titles, by protocol. */
 export const TITLES: Record<ProtocolName, string> = {
@@ -51,13 +51,13 @@ export class App {
   frames = 0;
 
   constructor() {
-    this.defaults = core.defaultParams() as Params;
+    this.defaults = structuredClone(DEFAULT_PARAMS);
     this.params = structuredClone(this.defaults);
     this.canvases = Array.from(document.querySelectorAll<HTMLCanvasElement>('.pane canvas'));
     this.views = this.canvases.map(() => new View());
     this.chart = new SeparationChart(byId('chart'));
-    this.buttons = scenarioButtons(core.scenarios() as ScenarioInfo[], (n) => this.loadNamed(n));
-    this.sliders = new Sliders(core.sliders() as ParamInfo[], (path, v) => this.applyParams(withParam(this.params, path, v)));
+    this.buttons = scenarioButtons(SCENARIOS, (n) => this.loadNamed(n));
+    this.sliders = new Sliders(SLIDERS, (path, v) => this.applyParams(withParam(this.params, path, v)));
     this.sliders.show(this.params);
     byId('defaults').addEventListener('click', () => this.applyParams(structuredClone(this.defaults)));
     for (const c of this.canvases) new ResizeObserver(() => this.resize()).observe(c);

@@ -1,0 +1,555 @@
+//! One experiment (table 5.1, table 5.2, a sweep) as a list of units of work: the command line
+//! runs them on its threads, the page hands slices of them to its workers; both then assemble
+//! the result with the same function, so `dffp.table()` and `dffp table --json` print the same.
+//!
+//! Units: table 5.1, one per scenario, flying its baseline and the three protocols with every
+//! seed; table 5.2, one per drone count, the baseline and D-FFP with every seed (each seed draws
+//! its own random mission: for a random mission the seed is the mission as well as the noise);
+//! the sweep, one per setting, flying every mission with every seed against baselines computed
+//! once ([`Plan::baselines`]). A unit yields whole cells, so the statistics are computed where
+//! the runs are, and assembling is concatenation (and, for the sweep, [`sweep::rank_order`]):
+//! nothing has to travel back into the core, which keeps the page's WebAssembly small.
+
+use super::grid::GridSpec;
+use super::stats::{seed_list, CellStats, SeededResult, INTERVAL};
+use super::sweep::{self, Setting, SweepResult, SweepRow};
+use super::{canonical, parallel, random_sizes, CANONICAL};
+use crate::error::{Error, Result};
+use crate::params::Params;
+use crate::protocol::Protocol;
+use crate::request::resolve_run;
+use crate::scenario::random::{self, DEFAULT_SEED};
+use crate::scenario::source::{seed_from_f64, ScenarioSource};
+use crate::sim::{baseline_time, run, run_with_baseline, RunReport};
+use serde::{Deserialize, Serialize};
+use ts_rs::TS;
+
+/// Most drone counts one table 5.2 may list.
+pub const MAX_SIZES: usize = 100;
+
+/// Which experiment.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Kind {
+    /// Table 5.1: the five conflicts under none, FFP and D-FFP.
+    Table,
+    /// Table 5.2: random missions under D-FFP.
+    Random,
+    /// Table 4.1's sweep, or a grid the user sets.
+    Sweep,
+}
+
+impl Kind {
+    /// `table`, `random` or `sweep`.
+    pub fn parse(name: &str) -> Result<Kind> {
+        match name {
+            "table" => Ok(Kind::Table),
+            "random" => Ok(Kind::Random),
+            "sweep" => Ok(Kind::Sweep),
+            _ => Err(Error::field(
+                "experiment",
+                format!("must be table, random or sweep (got \"{name}\")"),
+            )),
+        }
+    }
+
+    /// The protocols each unit flies.
+    fn protocols(self) -> &'static [Protocol] {
+        match self {
+            Kind::Table => &Protocol::ALL,
+            Kind::Random => &[Protocol::Dffp],
+            Kind::Sweep => &[],
+        }
+    }
+}
+
+/// What `dffp.table(opts)`, `dffp.random(opts)` and `dffp.sweep(opts)` take, with the command
+/// line's defaults: the default parameters, seed 5, one seed (and then the command line's plain
+/// output; `seeds` asks for the statistics), table 5.2's 10, 25 and 50 drones, table 4.1's grid.
+#[derive(Debug, Clone, Default, PartialEq, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Options {
+    /// Parameters; absent fields keep their defaults.
+    pub params: Option<Params>,
+    /// The first seed (a JavaScript number, checked as `--seed` is).
+    pub seed: Option<f64>,
+    /// Seeds per cell: `seed`, `seed + 1`, ...; given, the result carries the statistics.
+    pub seeds: Option<usize>,
+    /// Drone counts of table 5.2 (random only).
+    pub drones: Option<Vec<usize>>,
+    /// The grid (sweep only).
+    pub grid: Option<GridSpec>,
+}
+
+/// An experiment, resolved and checked.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Plan {
+    /// Which experiment.
+    pub kind: Kind,
+    /// The parameters (for the sweep, the base each setting changes four values of).
+    pub params: Params,
+    /// The seeds each cell flies.
+    pub seeds: Vec<u64>,
+    /// Whether the result carries statistics (`seeds` was given).
+    pub seeded: bool,
+    /// Table 5.2's drone counts.
+    pub sizes: Vec<usize>,
+    /// The sweep's settings, in grid order.
+    pub settings: Vec<Setting>,
+}
+
+/// An experiment's result: the command line's `--json`.
+#[derive(Debug, Clone, PartialEq, Serialize, TS)]
+#[serde(untagged)]
+pub enum Output {
+    /// Tables 5.1 and 5.2 with one seed: the runs, as `dffp run --json` prints each.
+    Runs(Vec<RunReport>),
+    /// Tables 5.1 and 5.2 (and `dffp run`) with `seeds`: one cell per scenario and protocol.
+    Seeded(SeededResult),
+    /// The sweep, ranked.
+    Sweep(SweepResult),
+}
+
+/// What a slice of units gives: runs or cells (tables) or rows (the sweep).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[serde(untagged)]
+pub enum Part {
+    /// Tables with one seed: the runs, unit by unit, protocol by protocol within a unit.
+    Runs(Vec<RunReport>),
+    /// Tables with `seeds`: the units' cells, protocol by protocol within a unit.
+    Seeded(SeededResult),
+    /// The sweep: one row per setting, in grid order.
+    Rows(Vec<SweepRow>),
+}
+
+/// How big an experiment is: what the page splits over its workers and the progress bar counts.
+#[derive(Debug, Clone, PartialEq, Serialize, TS)]
+pub struct PlanSize {
+    /// Units of work ([`Plan::units`]).
+    pub units: usize,
+    /// Missions flown ([`Plan::missions`]).
+    pub missions: usize,
+    /// The seeds each cell flies.
+    pub seeds: Vec<u64>,
+}
+
+impl Plan {
+    /// The plan's size.
+    pub fn size(&self) -> PlanSize {
+        PlanSize {
+            units: self.units(),
+            missions: self.missions(),
+            seeds: self.seeds.clone(),
+        }
+    }
+
+    /// Checks the options for `kind`.
+    pub fn new(kind: Kind, opts: &Options) -> Result<Plan> {
+        let params = opts.params.clone().unwrap_or_default();
+        params.validate().map_err(|e| e.context("params"))?;
+        let seed = opts
+            .seed
+            .map(seed_from_f64)
+            .transpose()?
+            .unwrap_or(DEFAULT_SEED);
+        let seeds = seed_list(seed, opts.seeds.unwrap_or(1))?;
+        if opts.drones.is_some() && kind != Kind::Random {
+            return Err(Error::field("drones", "only applies to table 5.2 (random)"));
+        }
+        if opts.grid.is_some() && kind != Kind::Sweep {
+            return Err(Error::field("grid", "only applies to the sweep"));
+        }
+        let sizes = opts.drones.clone().unwrap_or_else(random_sizes);
+        if kind == Kind::Random {
+            if sizes.is_empty() || sizes.len() > MAX_SIZES {
+                return Err(Error::field(
+                    "drones",
+                    format!("from 1 to {MAX_SIZES} drone counts (got {})", sizes.len()),
+                ));
+            }
+            for (k, &n) in sizes.iter().enumerate() {
+                if n == 0 || n > crate::scenario::MAX_DRONES {
+                    return Err(Error::field(
+                        &format!("drones[{k}]"),
+                        format!(
+                            "must be from 1 to {} (got {n})",
+                            crate::scenario::MAX_DRONES
+                        ),
+                    ));
+                }
+            }
+        }
+        let settings = if kind == Kind::Sweep {
+            opts.grid
+                .clone()
+                .unwrap_or_default()
+                .resolve(&params)
+                .map_err(|e| e.context("grid"))?
+                .settings()
+        } else {
+            Vec::new()
+        };
+        Ok(Plan {
+            kind,
+            params,
+            seeds,
+            seeded: opts.seeds.is_some(),
+            sizes,
+            settings,
+        })
+    }
+
+    /// The plain experiment with one seed and the defaults (the thesis's way).
+    pub fn single(kind: Kind, params: &Params, seed: u64) -> Result<Plan> {
+        Plan::new(
+            kind,
+            &Options {
+                params: Some(params.clone()),
+                seed: Some(seed as f64),
+                ..Options::default()
+            },
+        )
+    }
+
+    /// Units of work: table 5.1, its 5 scenarios; table 5.2, its drone counts; the sweep, its
+    /// settings.
+    pub fn units(&self) -> usize {
+        match self.kind {
+            Kind::Table => CANONICAL.len(),
+            Kind::Random => self.sizes.len(),
+            Kind::Sweep => self.settings.len(),
+        }
+    }
+
+    /// Missions flown: what the progress bar counts and the README's times are per.
+    pub fn missions(&self) -> usize {
+        let per_unit = match self.kind {
+            Kind::Sweep => sweep::SWEEP_MISSIONS.len(),
+            k => k.protocols().len(),
+        };
+        self.units() * per_unit * self.seeds.len()
+    }
+
+    /// The sweep's baselines, `[mission][seed]`, computed once for every unit (empty for the
+    /// tables, whose units fly their own).
+    pub fn baselines(&self) -> Result<Vec<Vec<Option<f64>>>> {
+        if self.kind != Kind::Sweep {
+            return Ok(Vec::new());
+        }
+        Ok(sweep::missions(&self.params, &self.seeds)?
+            .into_iter()
+            .map(|m| m.baselines)
+            .collect())
+    }
+
+    /// One table unit's runs, `[protocol][seed]`.
+    fn table_unit(&self, u: usize) -> Result<Vec<Vec<RunReport>>> {
+        let protocols = self.kind.protocols();
+        let mut runs: Vec<Vec<RunReport>> = protocols.iter().map(|_| Vec::new()).collect();
+        for &seed in &self.seeds {
+            let scenario = match self.kind {
+                Kind::Table => canonical(CANONICAL.get(u).copied().unwrap_or_default())?,
+                _ => random::generate(self.sizes.get(u).copied().unwrap_or_default(), seed)?,
+            };
+            let base = baseline_time(&scenario, &self.params, seed)?;
+            for (&p, out) in protocols.iter().zip(runs.iter_mut()) {
+                out.push(run_with_baseline(&scenario, p, &self.params, seed, base)?);
+            }
+        }
+        Ok(runs)
+    }
+
+    /// Flies units `from..to` on `threads` threads (the sweep against `baselines` from
+    /// [`Plan::baselines`]).
+    pub fn run_units(
+        &self,
+        from: usize,
+        to: usize,
+        baselines: &[Vec<Option<f64>>],
+        threads: usize,
+    ) -> Result<Part> {
+        if from > to || to > self.units() {
+            return Err(Error::field(
+                "units",
+                format!("{from}..{to} is not within 0..{}", self.units()),
+            ));
+        }
+        if self.kind == Kind::Sweep {
+            let missions = sweep::missions_with(baselines)?;
+            let part = self.settings.get(from..to).unwrap_or_default();
+            return sweep::run_settings(
+                part,
+                &missions,
+                &self.params,
+                &self.seeds,
+                self.seeded,
+                threads,
+            )
+            .map(Part::Rows);
+        }
+        let units = parallel(to - from, threads, |k| self.table_unit(from + k))?;
+        let per_cell = units.into_iter().flatten();
+        if !self.seeded {
+            return Ok(Part::Runs(per_cell.flatten().collect()));
+        }
+        let cd = self.params.metrics.collision_distance_m;
+        Ok(Part::Seeded(SeededResult {
+            seeds: self.seeds.clone(),
+            collision_distance_m: cd,
+            interval: INTERVAL.to_string(),
+            cells: per_cell.map(|runs| CellStats::of(runs, cd)).collect(),
+        }))
+    }
+
+    /// The result from the parts of every unit, in unit order: concatenated, and the sweep
+    /// ranked (`wall_time_s` as measured by whoever ran it).
+    pub fn assemble(&self, parts: Vec<Part>, wall_time_s: f64) -> Result<Output> {
+        let mut runs = Vec::new();
+        let mut cells = Vec::new();
+        let mut rows = Vec::new();
+        for p in parts {
+            match p {
+                Part::Runs(r) => runs.extend(r),
+                Part::Seeded(s) => cells.extend(s.cells),
+                Part::Rows(r) => rows.extend(r),
+            }
+        }
+        let n = runs.len() + cells.len() + rows.len();
+        let want = match self.kind {
+            Kind::Sweep => self.units(),
+            k => self.units() * k.protocols().len(),
+        };
+        if n != want {
+            return Err(Error::new(format!(
+                "experiment: expected {want} results (got {n})"
+            )));
+        }
+        Ok(match self.kind {
+            Kind::Sweep => {
+                let seeds = self.seeded.then(|| self.seeds.clone());
+                Output::Sweep(SweepResult::from_rows(rows, wall_time_s, seeds))
+            }
+            _ if self.seeded => Output::Seeded(SeededResult {
+                seeds: self.seeds.clone(),
+                collision_distance_m: self.params.metrics.collision_distance_m,
+                interval: INTERVAL.to_string(),
+                cells,
+            }),
+            _ => Output::Runs(runs),
+        })
+    }
+
+    /// The whole experiment on `threads` threads (the command line's way).
+    pub fn run_all(&self, threads: usize, wall_time_s: impl FnOnce() -> f64) -> Result<Output> {
+        let baselines = self.baselines()?;
+        let part = self.run_units(0, self.units(), &baselines, threads)?;
+        self.assemble(vec![part], wall_time_s())
+    }
+
+    /// A table's runs with one seed.
+    pub fn runs(&self, threads: usize) -> Result<Vec<RunReport>> {
+        match self.run_all(threads, || 0.0)? {
+            Output::Runs(r) => Ok(r),
+            _ => Err(Error::new("experiment: not a plain table")),
+        }
+    }
+}
+
+/// `dffp run --seeds N`: one scenario under one protocol with each seed, summarised (for
+/// `random`, each seed draws its own mission).
+pub fn run_seeds(
+    source: &ScenarioSource,
+    protocol: &str,
+    params: &Params,
+    seeds: &[u64],
+    drones: Option<usize>,
+) -> Result<SeededResult> {
+    let runs = seeds
+        .iter()
+        .map(|&seed| {
+            let r = resolve_run(source, protocol, Some(params.clone()), Some(seed), drones)?;
+            run(&r.scenario, r.protocol, &r.params, r.seed)
+        })
+        .collect::<Result<Vec<_>>>()?;
+    let cd = params.metrics.collision_distance_m;
+    Ok(SeededResult {
+        seeds: seeds.to_vec(),
+        collision_distance_m: cd,
+        interval: INTERVAL.to_string(),
+        cells: vec![CellStats::of(runs, cd)],
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn opts(seeds: Option<usize>) -> Options {
+        Options {
+            seeds,
+            ..Options::default()
+        }
+    }
+
+    #[test]
+    fn slices_assemble_to_the_whole() {
+        // Table 5.1 with two seeds, flown in three uneven slices as the page's workers would.
+        let plan = Plan::new(Kind::Table, &opts(Some(2))).unwrap();
+        assert_eq!((plan.units(), plan.missions()), (5, 30));
+        let parts: Vec<Part> = [(0, 3), (3, 4), (4, 5)]
+            .iter()
+            .map(|&(a, b)| plan.run_units(a, b, &[], 1).unwrap())
+            .collect();
+        let whole = plan.run_all(2, || 0.0).unwrap();
+        assert_eq!(plan.assemble(parts, 0.0).unwrap(), whole);
+        let Output::Seeded(s) = whole else { panic!() };
+        assert_eq!(s.seeds, vec![5, 6]);
+        assert_eq!(s.cells.len(), 15);
+        assert_eq!(
+            (s.cells[2].scenario.as_str(), s.cells[2].protocol.as_str()),
+            ("CR90", "dffp")
+        );
+        assert_eq!(
+            s.cells[2].runs.iter().map(|r| r.seed).collect::<Vec<_>>(),
+            vec![5, 6]
+        );
+        // The first seed's cell runs are the plain table's runs.
+        let plain = super::super::table(&Params::default(), 5).unwrap();
+        assert_eq!(s.cells[2].runs[0], plain[2]);
+    }
+
+    #[test]
+    fn seeded_sweep_rows() {
+        let grid: GridSpec = crate::error::parse_json(
+            r#"{"fr_dist": [50], "alpha": [30], "dir_factor": [4, 6], "dir_ratio": [0.2]}"#,
+        )
+        .unwrap();
+        let plan = Plan::new(
+            Kind::Sweep,
+            &Options {
+                seeds: Some(3),
+                grid: Some(grid),
+                ..Options::default()
+            },
+        )
+        .unwrap();
+        assert_eq!((plan.units(), plan.missions()), (2, 24));
+        // Sliced and assembled as the page does, the same ranked result.
+        let b = plan.baselines().unwrap();
+        let parts = vec![
+            plan.run_units(0, 1, &b, 1).unwrap(),
+            plan.run_units(1, 2, &b, 1).unwrap(),
+        ];
+        assert_eq!(
+            plan.assemble(parts, 0.0).unwrap(),
+            plan.run_all(1, || 0.0).unwrap()
+        );
+        let Output::Sweep(r) = plan.run_all(1, || 0.0).unwrap() else {
+            panic!()
+        };
+        assert_eq!(r.seeds, Some(vec![5, 6, 7]));
+        for row in &r.ranked {
+            let st = row.stats.as_ref().unwrap();
+            assert_eq!(row.runs.len(), 12);
+            // Totals per seed by hand: runs are mission-major, seed-minor.
+            let totals: Vec<f64> = (0..3)
+                .map(|k| {
+                    (0..4)
+                        .map(|m| row.runs[m * 3 + k].overhead_s.unwrap())
+                        .sum()
+                })
+                .collect();
+            let mean = totals.iter().sum::<f64>() / 3.0;
+            assert!((st.total_overhead_s.mean.unwrap() - mean).abs() < 1e-6);
+            assert_eq!(row.total_overhead_s, st.total_overhead_s.mean);
+            let worst = row
+                .runs
+                .iter()
+                .filter_map(|r| r.min_separation_m)
+                .fold(f64::INFINITY, f64::min);
+            assert_eq!(st.worst_min_separation_m, Some(worst));
+            assert_eq!(row.min_separation_m, Some(worst));
+            assert_eq!(st.min_separation_m.min, Some(worst));
+        }
+        // One seed, seeded: the same totals as the plain sweep's.
+        let one = Plan::new(Kind::Sweep, &opts(Some(1))).unwrap();
+        let plain = Plan::new(Kind::Sweep, &opts(None)).unwrap();
+        let (Output::Sweep(a), Output::Sweep(b)) = (
+            one.run_all(2, || 0.0).unwrap(),
+            plain.run_all(2, || 0.0).unwrap(),
+        ) else {
+            panic!()
+        };
+        for (x, y) in a.ranked.iter().zip(&b.ranked) {
+            assert_eq!(
+                (x.setting, x.total_overhead_s, x.safe),
+                (y.setting, y.total_overhead_s, y.safe)
+            );
+            assert!(y.stats.is_none() && x.stats.is_some());
+        }
+    }
+
+    #[test]
+    fn bad_options_are_named() {
+        let e = |kind, o: &Options| Plan::new(kind, o).unwrap_err().message().to_string();
+        let o = Options {
+            drones: Some(vec![10]),
+            ..Options::default()
+        };
+        assert_eq!(
+            e(Kind::Table, &o),
+            "drones: only applies to table 5.2 (random)"
+        );
+        let o = Options {
+            drones: Some(vec![10, 0]),
+            ..Options::default()
+        };
+        assert_eq!(
+            e(Kind::Random, &o),
+            "drones[1]: must be from 1 to 10000 (got 0)"
+        );
+        let o = Options {
+            grid: Some(GridSpec::default()),
+            ..Options::default()
+        };
+        assert_eq!(e(Kind::Random, &o), "grid: only applies to the sweep");
+        let o: Options =
+            crate::error::parse_json(r#"{"grid": {"alpha": {"from": 1, "to": 2, "step": -1}}}"#)
+                .unwrap();
+        assert_eq!(
+            e(Kind::Sweep, &o),
+            "grid: alpha.step: must be greater than 0 (got -1)"
+        );
+        assert_eq!(
+            e(Kind::Table, &opts(Some(0))),
+            "seeds: must be a whole number from 1 to 10000 (got 0)"
+        );
+        let o: Options = crate::error::parse_json(r#"{"seed": 0.5}"#).unwrap();
+        assert!(e(Kind::Table, &o).starts_with("seed: must be a whole number"));
+        let bad = crate::error::parse_json::<Options>(r#"{"sedes": 3}"#).unwrap_err();
+        assert!(bad.message().contains("unknown field `sedes`"), "{bad}");
+        let plan = Plan::new(Kind::Table, &opts(None)).unwrap();
+        assert!(plan.assemble(vec![], 0.0).is_err());
+        assert!(plan.run_units(3, 99, &[], 1).is_err());
+    }
+
+    #[test]
+    fn random_sizes_any_n() {
+        let o = Options {
+            drones: Some(vec![4, 7]),
+            seeds: Some(2),
+            ..Options::default()
+        };
+        let plan = Plan::new(Kind::Random, &o).unwrap();
+        let Output::Seeded(s) = plan.run_all(2, || 0.0).unwrap() else {
+            panic!()
+        };
+        assert_eq!(s.cells.len(), 2);
+        assert_eq!(s.cells[1].scenario, "random-7");
+        assert_eq!(s.cells[1].runs[1].drones.len(), 7);
+        // Each seed draws its own mission.
+        assert_ne!(
+            s.cells[1].runs[0].drones[0].path_length_m,
+            s.cells[1].runs[1].drones[0].path_length_m
+        );
+    }
+}

@@ -1,0 +1,497 @@
+//! Data out: the runs as CSV (one row per drone per run) and trajectories as CSV, written with
+//! the `csv` crate (RFC 4180 quoting: an id with a comma or a quote stays one field) for the
+//! command line (`dffp run|table|random|sweep --csv`, `dffp run --trajectory`) and the page
+//! alike, so both give the same bytes.
+//!
+//! Numbers are written as Rust prints them (the shortest text that reads back to the same
+//! value: `45.3`, `70`, `0.2`); an absent value (a mission time when the run did not complete)
+//! is an empty field.
+
+use crate::error::{positive, Error, Result};
+use crate::experiments::plan::{Output, Part};
+use crate::experiments::stats::{numeric_values, NUMERIC_FIELDS};
+use crate::experiments::sweep::SweepRow;
+use crate::params::{Params, PATHS};
+use crate::protocol::Protocol;
+use crate::scenario::Scenario;
+use crate::sim::{baseline_time, round6, run_with_baseline, RunReport, World};
+
+/// One row per control period (0.2 s): the rate at which commands change, and small enough
+/// files (a 50-drone table 5.2 mission is about 40,000 rows).
+pub const TRAJECTORY_EVERY_S: f64 = 0.2;
+/// Most rows one trajectory file may hold (about 120 MB): beyond it, ask for a larger step.
+pub const MAX_TRAJECTORY_ROWS: usize = 2_000_000;
+
+/// A CSV file (or a run of its records) being written into memory with csv-core's writer. Each
+/// record is written on its own, so records written apart and joined are the same bytes as
+/// written together: the page's workers each write their part, and the page joins them under
+/// one header. Fields go straight in (no strings collected first), and the methods are not
+/// inlined: each inlined copy would add to the page's WebAssembly.
+struct Sheet {
+    w: csv_core::Writer,
+    out: Vec<u8>,
+    fields: usize,
+    scratch: String,
+}
+
+impl Sheet {
+    fn new(header: &[&str]) -> Sheet {
+        let mut s = Sheet {
+            w: csv_core::Writer::new(),
+            out: Vec::new(),
+            fields: 0,
+            scratch: String::new(),
+        };
+        if !header.is_empty() {
+            for h in header {
+                s.text(h);
+            }
+            s.end();
+        }
+        s
+    }
+
+    /// Gives `f` room for `room` bytes at the end of the output (always enough: a field takes at
+    /// most 2 + 2 x its length, quoted, and a delimiter or terminator at most 3).
+    #[inline(never)]
+    fn put(&mut self, room: usize, f: impl FnOnce(&mut csv_core::Writer, &mut [u8]) -> usize) {
+        let start = self.out.len();
+        self.out.resize(start + room, 0);
+        let n = f(&mut self.w, self.out.get_mut(start..).unwrap_or_default());
+        self.out.truncate(start + n);
+    }
+
+    /// One field, quoted when it must be.
+    #[inline(never)]
+    fn text(&mut self, field: &str) {
+        if self.fields > 0 {
+            self.put(3, |w, b| w.delimiter(b).1);
+        }
+        self.fields += 1;
+        self.put(2 + 2 * field.len(), |w, b| w.field(field.as_bytes(), b).2);
+    }
+
+    /// A number as Rust prints it (-0, a tiny negative rounded to 1e-6, as 0).
+    #[inline(never)]
+    fn num(&mut self, v: f64) {
+        use std::fmt::Write;
+        let mut s = std::mem::take(&mut self.scratch);
+        s.clear();
+        let _ = write!(s, "{}", v + 0.0);
+        self.text(&s);
+        self.scratch = s;
+    }
+
+    /// A number, or an empty field.
+    #[inline(never)]
+    fn opt(&mut self, v: Option<f64>) {
+        match v {
+            Some(v) => self.num(v),
+            None => self.text(""),
+        }
+    }
+
+    #[inline(never)]
+    fn flag(&mut self, b: bool) {
+        self.text(if b { "true" } else { "false" });
+    }
+
+    /// Ends the record.
+    #[inline(never)]
+    fn end(&mut self) {
+        self.put(3, |w, b| w.terminator(b).1);
+        self.fields = 0;
+    }
+
+    fn finish(self) -> Result<String> {
+        String::from_utf8(self.out).map_err(|e| Error::new(format!("csv: {e}")))
+    }
+}
+
+/// The columns of the runs CSV: the run (scenario, protocol, seed), every parameter by its
+/// dotted path, the run's figures (those of `dffp run --json`), then the drone's.
+pub fn runs_header() -> Vec<&'static str> {
+    let mut h = vec!["scenario", "protocol", "seed"];
+    h.extend(PATHS);
+    h.push("completed");
+    h.extend(NUMERIC_FIELDS);
+    h.extend([
+        "drone",
+        "drone_completed",
+        "drone_time_s",
+        "drone_path_length_m",
+        "drone_min_separation_m",
+    ]);
+    h
+}
+
+/// The runs CSV of `runs`, each flown with its parameters: one row per drone per run.
+pub fn runs_csv(runs: &[(&RunReport, &Params)]) -> Result<String> {
+    Ok(runs_header_line()? + &runs_records(runs)?)
+}
+
+/// The header line of the runs CSV.
+pub fn runs_header_line() -> Result<String> {
+    Sheet::new(&runs_header()).finish()
+}
+
+/// The runs CSV's records of `runs`, without the header.
+pub fn runs_records(runs: &[(&RunReport, &Params)]) -> Result<String> {
+    let mut sheet = Sheet::new(&[]);
+    write_runs(&mut sheet, runs);
+    sheet.finish()
+}
+
+/// [`runs_records`] as UTF-8 bytes (the page decodes them).
+pub fn runs_record_bytes(runs: &[(&RunReport, &Params)]) -> Vec<u8> {
+    let mut sheet = Sheet::new(&[]);
+    write_runs(&mut sheet, runs);
+    sheet.out
+}
+
+fn write_runs(sheet: &mut Sheet, runs: &[(&RunReport, &Params)]) {
+    for &(r, p) in runs {
+        let values = p.values();
+        let figures = numeric_values(r);
+        for d in &r.drones {
+            sheet.text(&r.scenario);
+            sheet.text(&r.protocol);
+            sheet.num(r.seed as f64);
+            for v in &values {
+                sheet.num(*v);
+            }
+            sheet.flag(r.completed);
+            for f in figures {
+                sheet.opt(f);
+            }
+            sheet.text(&d.id);
+            sheet.flag(d.time_s.is_some());
+            sheet.opt(d.time_s);
+            sheet.num(d.path_length_m);
+            sheet.opt(d.min_separation_m);
+            sheet.end();
+        }
+    }
+}
+
+/// The records of one sweep row's runs, with its setting's parameters.
+pub fn row_records(row: &SweepRow, params: &Params) -> Result<String> {
+    let p = row.setting.apply(params);
+    runs_records(&with(row.runs.iter(), &p))
+}
+
+/// Pairs each run with `params`.
+fn with<'a>(
+    runs: impl Iterator<Item = &'a RunReport>,
+    params: &'a Params,
+) -> Vec<(&'a RunReport, &'a Params)> {
+    runs.map(|r| (r, params)).collect()
+}
+
+/// The runs CSV of any experiment's result (`params` as given to it); a sweep's in rank order.
+pub fn output_csv(out: &Output, params: &Params) -> Result<String> {
+    let mut text = runs_header_line()?;
+    match out {
+        Output::Runs(runs) => text.push_str(&runs_records(&with(runs.iter(), params))?),
+        Output::Seeded(s) => text.push_str(&runs_records(&with(
+            s.cells.iter().flat_map(|c| c.runs.iter()),
+            params,
+        ))?),
+        Output::Sweep(s) => {
+            for row in &s.ranked {
+                text.push_str(&row_records(row, params)?);
+            }
+        }
+    }
+    Ok(text)
+}
+
+/// The records of a part of an experiment (a worker's share in the page): one string for a
+/// table's part, one per row for the sweep (the page puts them in rank order). Under
+/// [`runs_header_line`], in the result's order, they are [`output_csv`]'s bytes.
+pub fn part_records(part: &Part, params: &Params) -> Result<Vec<String>> {
+    match part {
+        Part::Runs(runs) => Ok(vec![runs_records(&with(runs.iter(), params))?]),
+        Part::Seeded(s) => Ok(vec![runs_records(&with(
+            s.cells.iter().flat_map(|c| c.runs.iter()),
+            params,
+        ))?]),
+        Part::Rows(rows) => rows.iter().map(|r| row_records(r, params)).collect(),
+    }
+}
+
+/// Flies `scenario` under each of `protocols` (baseline included) and writes their runs CSV:
+/// `dffp run --csv`, and the lab's export of both panes.
+pub fn fly_runs_csv(
+    scenario: &Scenario,
+    protocols: &[Protocol],
+    params: &Params,
+    seed: u64,
+) -> Result<String> {
+    let base = baseline_time(scenario, params, seed)?;
+    let runs = protocols
+        .iter()
+        .map(|&p| run_with_baseline(scenario, p, params, seed, base))
+        .collect::<Result<Vec<_>>>()?;
+    runs_csv(&with(runs.iter(), params))
+}
+
+/// The columns of the trajectory CSV: protocol, time (s), drone id, position (m, x east, y
+/// north, z up), compass heading (degrees, 0 north, clockwise), speed (m/s, 3-D).
+pub const TRAJECTORY_HEADER: [&str; 8] = [
+    "protocol",
+    "t_s",
+    "id",
+    "x_m",
+    "y_m",
+    "z_m",
+    "heading_deg",
+    "speed_m_s",
+];
+
+/// Flies `scenario` under each of `protocols` from t = 0 to the end and writes every airborne
+/// drone's position, heading and speed every `every_s` (rounded to whole physics steps), the
+/// first row at t = 0 and the last at the end. Values are rounded to 1e-6.
+pub fn trajectory_csv(
+    scenario: &Scenario,
+    protocols: &[Protocol],
+    params: &Params,
+    seed: u64,
+    every_s: f64,
+) -> Result<String> {
+    trajectory_sheet(scenario, protocols, params, seed, every_s)?.finish()
+}
+
+/// [`trajectory_csv`] as UTF-8 bytes (the page decodes them).
+pub fn trajectory_bytes(
+    scenario: &Scenario,
+    protocols: &[Protocol],
+    params: &Params,
+    seed: u64,
+    every_s: f64,
+) -> Result<Vec<u8>> {
+    Ok(trajectory_sheet(scenario, protocols, params, seed, every_s)?.out)
+}
+
+fn trajectory_sheet(
+    scenario: &Scenario,
+    protocols: &[Protocol],
+    params: &Params,
+    seed: u64,
+    every_s: f64,
+) -> Result<Sheet> {
+    positive("every", every_s)?;
+    let dt = params.drone.physics_dt_s;
+    let steps = ((every_s / dt).round() as u64).max(1);
+    let mut sheet = Sheet::new(&TRAJECTORY_HEADER);
+    let mut rows = 0usize;
+    for &p in protocols {
+        let mut w = World::new(scenario, p, params, seed)?;
+        loop {
+            let t = round6(w.time_s());
+            for (d, spec) in w.drones().iter().zip(&w.scenario().drones) {
+                if !d.status.airborne() {
+                    continue;
+                }
+                rows += 1;
+                if rows > MAX_TRAJECTORY_ROWS {
+                    return Err(Error::field(
+                        "every",
+                        format!(
+                            "the trajectory passes {MAX_TRAJECTORY_ROWS} rows; sample less often"
+                        ),
+                    ));
+                }
+                let c = &d.craft;
+                sheet.text(p.name());
+                sheet.num(t);
+                sheet.text(&spec.id);
+                let heading = c.heading.to_degrees().rem_euclid(360.0);
+                for v in [c.pos.x, c.pos.y, c.pos.z, heading, c.vel.length()] {
+                    sheet.num(round6(v));
+                }
+                sheet.end();
+            }
+            if w.done() {
+                break;
+            }
+            for _ in 0..steps {
+                if w.done() {
+                    break;
+                }
+                w.step();
+            }
+        }
+    }
+    Ok(sheet)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::scenario::{builtin, DroneSpec, SCENARIO_FORMAT};
+
+    fn parse(text: &str) -> Vec<Vec<String>> {
+        let mut r = csv::Reader::from_reader(text.as_bytes());
+        let mut rows = vec![r
+            .headers()
+            .unwrap()
+            .iter()
+            .map(String::from)
+            .collect::<Vec<_>>()];
+        for rec in r.records() {
+            rows.push(rec.unwrap().iter().map(String::from).collect());
+        }
+        rows
+    }
+
+    #[test]
+    fn runs_rows_are_the_reports() {
+        let s = builtin("CR90").unwrap();
+        let p = Params::default();
+        let text = fly_runs_csv(&s, &[Protocol::Ffp, Protocol::Dffp], &p, 5).unwrap();
+        let rows = parse(&text);
+        let h = &rows[0];
+        assert_eq!(h.len(), 3 + PATHS.len() + 1 + 5 + 5);
+        assert_eq!(&h[..4], ["scenario", "protocol", "seed", "ffp.fr_dist"]);
+        assert_eq!(h.last().unwrap(), "drone_min_separation_m");
+        assert_eq!(rows.len(), 1 + 4, "two runs of two drones");
+        let col = |name: &str| h.iter().position(|c| c == name).unwrap();
+        let want = crate::run(&s, Protocol::Dffp, &p, 5).unwrap();
+        let row = &rows[3];
+        assert_eq!(row[col("protocol")], "dffp");
+        assert_eq!(row[col("seed")], "5");
+        assert_eq!(row[col("dffp.alpha")], "30");
+        assert_eq!(row[col("dffp.dir_ratio")], "0.2");
+        assert_eq!(row[col("completed")], "true");
+        assert_eq!(
+            row[col("overhead_s")].parse::<f64>().unwrap(),
+            want.overhead_s.unwrap()
+        );
+        assert_eq!(
+            row[col("min_separation_m")].parse::<f64>().unwrap(),
+            want.min_separation_m.unwrap()
+        );
+        assert_eq!(row[col("drone")], want.drones[0].id);
+        assert_eq!(
+            row[col("drone_path_length_m")].parse::<f64>().unwrap(),
+            want.drones[0].path_length_m
+        );
+        assert!(text.ends_with('\n') && !text.contains('\r'));
+    }
+
+    #[test]
+    fn parts_joined_are_the_whole_file() {
+        use crate::experiments::grid::GridSpec;
+        use crate::experiments::plan::{Kind, Options, Plan};
+        use crate::experiments::sweep::rank_order;
+        let grid: GridSpec = crate::error::parse_json(
+            r#"{"fr_dist": [50, 70], "alpha": [30], "dir_factor": [4], "dir_ratio": [0.2, 0.3]}"#,
+        )
+        .unwrap();
+        let p = Params::default();
+        for (kind, o) in [
+            (
+                Kind::Sweep,
+                Options {
+                    grid: Some(grid),
+                    seeds: Some(2),
+                    ..Options::default()
+                },
+            ),
+            (Kind::Table, Options::default()),
+            (
+                Kind::Random,
+                Options {
+                    drones: Some(vec![3, 4]),
+                    seeds: Some(2),
+                    ..Options::default()
+                },
+            ),
+        ] {
+            let plan = Plan::new(kind, &o).unwrap();
+            let b = plan.baselines().unwrap();
+            let mid = plan.units() / 2;
+            let parts = vec![
+                plan.run_units(0, mid, &b, 1).unwrap(),
+                plan.run_units(mid, plan.units(), &b, 1).unwrap(),
+            ];
+            let mut chunks: Vec<String> = Vec::new();
+            let mut keys = Vec::new();
+            for part in &parts {
+                chunks.extend(part_records(part, &p).unwrap());
+                if let Part::Rows(rows) = part {
+                    keys.extend(rows.iter().map(|r| (r.safe, r.total_overhead_s)));
+                }
+            }
+            // The page's way: the header, then the chunks (a sweep's in rank order).
+            let order: Vec<usize> = if keys.is_empty() {
+                (0..chunks.len()).collect()
+            } else {
+                rank_order(&keys)
+            };
+            let joined = runs_header_line().unwrap()
+                + &order
+                    .iter()
+                    .map(|&k| chunks[k].as_str())
+                    .collect::<String>();
+            let out = plan.assemble(parts, 0.0).unwrap();
+            assert_eq!(joined, output_csv(&out, &p).unwrap(), "{kind:?}");
+            assert!(joined.lines().count() > 4);
+        }
+    }
+
+    #[test]
+    fn quoting_and_empty_values() {
+        let mut s = builtin("HO").unwrap();
+        s.drones[0].id = "a, \"b\"".into();
+        s.time_limit_s = 5.0; // nobody finishes: empty times
+        let p = Params::default();
+        let text = fly_runs_csv(&s, &[Protocol::Dffp], &p, 5).unwrap();
+        assert!(text.contains(",\"a, \"\"b\"\"\","), "{text}");
+        let rows = parse(&text);
+        let col = |name: &str| rows[0].iter().position(|c| c == name).unwrap();
+        assert_eq!(rows[1][col("drone")], "a, \"b\"");
+        assert_eq!(rows[1][col("completed")], "false");
+        assert_eq!(rows[1][col("mission_time_s")], "");
+        assert_eq!(rows[1][col("drone_time_s")], "");
+    }
+
+    #[test]
+    fn trajectories_sample_the_run() {
+        let s = Scenario {
+            format: SCENARIO_FORMAT.into(),
+            name: "line".into(),
+            description: String::new(),
+            drones: vec![DroneSpec {
+                id: "solo".into(),
+                route: vec![[0.0, 0.0, 40.0], [0.0, 100.0, 40.0]],
+                avoids: true,
+                depart_s: 0.0,
+                land: true,
+            }],
+            time_limit_s: 600.0,
+        };
+        let p = Params::default();
+        let text = trajectory_csv(&s, &[Protocol::Ffp, Protocol::Dffp], &p, 5, 1.0).unwrap();
+        let rows = parse(&text);
+        assert_eq!(rows[0], TRAJECTORY_HEADER);
+        let ffp: Vec<&Vec<String>> = rows[1..].iter().filter(|r| r[0] == "ffp").collect();
+        assert_eq!(ffp[0][1..6], ["0", "solo", "0", "0", "40"]);
+        assert_eq!(ffp[1][1], "1");
+        // One second apart, heading north, the speed never above the 10 m/s cap.
+        for r in &ffp {
+            assert_eq!(r[6].parse::<f64>().unwrap(), 0.0);
+            assert!(r[7].parse::<f64>().unwrap() <= 10.0 + 1e-9);
+        }
+        let last: f64 = ffp.last().unwrap()[1].parse().unwrap();
+        let run = crate::run(&s, Protocol::Ffp, &p, 5).unwrap();
+        // It ends once landed: after the mission time, within the descent and one step.
+        assert!(last >= run.mission_time_s.unwrap());
+        assert_eq!(rows.iter().filter(|r| r[0] == "dffp").count(), ffp.len());
+        assert!(trajectory_csv(&s, &[Protocol::Ffp], &p, 5, 0.0)
+            .unwrap_err()
+            .message()
+            .starts_with("every: "));
+    }
+}
