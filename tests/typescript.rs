@@ -23,7 +23,7 @@ use dffp::experiments::sweep::{
 use dffp::experiments::thesis::ThesisRow;
 use dffp::experiments::{random_sizes, CANONICAL};
 use dffp::export::{runs_header_line, TRAJECTORY_EVERY_S};
-use dffp::params::slider_params;
+use dffp::params::{slider_params, PATHS};
 use dffp::params::{
     CommsParams, ControlParams, DffpParams, DroneParams, FfpParams, MetricsParams, ParamInfo,
     Params,
@@ -139,6 +139,7 @@ fn constants() -> String {
         MAX_AXIS_VALUES: "number" = MAX_AXIS_VALUES, "Most values per grid axis.";
         MAX_SIZES: "number" = MAX_SIZES, "Most drone counts per table 5.2.";
         GRID_FORMAT: "string" = GRID_FORMAT, "A grid file's format tag.";
+        PARAM_PATHS: "string[]" = PATHS, "Every numeric parameter by its dotted path (the share link's keys).";
     }
     .join("\n\n")
 }

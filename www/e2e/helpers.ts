@@ -1,7 +1,8 @@
 // Shared by the end-to-end tests: opening the page, and the command line to compare with.
 import type { Page } from '@playwright/test';
 import { execFileSync } from 'node:child_process';
-import { existsSync } from 'node:fs';
+import { existsSync, mkdirSync, readFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
 import { resolve } from 'node:path';
 
 export const root = resolve(import.meta.dirname, '../..');
@@ -25,3 +26,47 @@ export async function open(page: Page, query = ''): Promise<string[]> {
   return problems;
 }
 
+
+/** The command line's stdout for the same arguments, as text. */
+export function cliText(args: string[]): string {
+  if (!existsSync(cliPath)) throw new Error(`build the CLI first (cargo build --release): ${cliPath}`);
+  return execFileSync(cliPath, args, { encoding: 'utf8', stdio: ['ignore', 'pipe', 'pipe'] });
+}
+
+/** A fresh path in a temporary folder of this test run. */
+export function tmpPath(name: string): string {
+  const dir = resolve(tmpdir(), `dffp-e2e-${process.pid}`);
+  mkdirSync(dir, { recursive: true });
+  return resolve(dir, name);
+}
+
+/** A file's text. */
+export function readText(path: string): string {
+  return readFileSync(path, 'utf8');
+}
+
+/** CSV text to rows of fields (RFC 4180: quoted fields, doubled quotes), for checking files. */
+export function parseCsv(text: string): string[][] {
+  const rows: string[][] = [];
+  let row: string[] = [], field = '', quoted = false;
+  for (let i = 0; i < text.length; i++) {
+    const c = text[i]!;
+    if (quoted) {
+      if (c === '"' && text[i + 1] === '"') { field += '"'; i++; }
+      else if (c === '"') quoted = false;
+      else field += c;
+    } else if (c === '"') quoted = true;
+    else if (c === ',') { row.push(field); field = ''; }
+    else if (c === '\n') { row.push(field); rows.push(row); row = []; field = ''; }
+    else field += c;
+  }
+  if (field !== '' || row.length) { row.push(field); rows.push(row); }
+  return rows;
+}
+
+/** Clicks `selector` and returns the text of the file it downloads. */
+export async function downloadText(page: Page, click: () => Promise<void>): Promise<{ name: string; text: string }> {
+  const [dl] = await Promise.all([page.waitForEvent('download'), click()]);
+  const path = await dl.path();
+  return { name: dl.suggestedFilename(), text: readFileSync(path, 'utf8') };
+}

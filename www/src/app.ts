@@ -49,6 +49,8 @@ export class App {
   private readonly listeners: Record<'loaded' | 'changed', Listener[]> = { loaded: [], changed: [] };
   firstFrameAt: number | null = null;
   frames = 0;
+  /** Drawn over each pane after it (the scenario editor's waypoints). */
+  readonly overlays: ((ctx: CanvasRenderingContext2D, pane: number, view: View) => void)[] = [];
 
   constructor() {
     this.defaults = structuredClone(DEFAULT_PARAMS);
@@ -184,6 +186,7 @@ export class App {
       const dpr = c.width / Math.max(1, c.clientWidth);
       ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
       drawPane(ctx, p, this.lab.scenario, this.views[k]!, this.params, p.protocol === 'dffp' ? this.field : null, this.opt, TITLES[p.protocol]);
+      for (const o of this.overlays) o(ctx, k, this.views[k]!);
     });
     this.frames++;
     if (this.firstFrameAt === null) this.firstFrameAt = performance.now();

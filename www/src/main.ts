@@ -4,6 +4,7 @@
 import './style.css';
 import { App } from './app';
 import { makeApi, type Api } from './api';
+import { setupData, type DataSetup } from './experiments/setup';
 import { Clock } from './clock';
 import { loadCore } from './core';
 import { wireDrag } from './drag';
@@ -14,7 +15,7 @@ import { applyUrl, fuzzSeed } from './url';
 
 declare global {
   interface Window {
-    dffp: Api;
+    dffp: Api & DataSetup['api'] & { lab: Api['lab'] & DataSetup['lab'] };
   }
 }
 
@@ -28,9 +29,11 @@ async function main(): Promise<void> {
   const clock = new Clock(app);
   wireTransport(app, clock);
   for (const [k, c] of app.canvases.entries()) wireDrag(app, c, k);
-  applyUrl(app, clock, location.search);
+  const data = setupData(app, clock);
+  if (!(await data.start(location.search))) applyUrl(app, clock, location.search);
   let fuzzer: Fuzzer | null = null;
-  window.dffp = makeApi(app, clock, () => fuzzer);
+  const api = makeApi(app, clock, () => fuzzer);
+  window.dffp = { ...api, ...data.api, lab: { ...api.lab, ...data.lab } };
   requestAnimationFrame(clock.frame);
   const seed = fuzzSeed(location.search);
   if (seed !== null) fuzzer = new Fuzzer(seed);

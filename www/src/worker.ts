@@ -3,11 +3,18 @@
 // page, so the WASM is fetched and compiled once.
 
 import init, * as core from '../pkg/dffp.js';
+import * as experiments from './experiments/ops';
 
 /** The operations a worker answers; each takes and returns plain JSON-like values. */
 export const OPS = {
   baselineTime: (a: { scenario: unknown; params: unknown; seed: number }) => core.baselineTime(a.scenario, a.params, a.seed),
   run: (a: { request: unknown }) => core.run(a.request),
+  // The experiments view and dffp.table/random/sweep (www/src/experiments/).
+  fly: (a: { request: experiments.RunRequest; baseline?: number | null }) => experiments.fly(a.request, a.baseline),
+  baseline: (a: { request: experiments.RunRequest }) => experiments.baseline(a.request),
+  unit: experiments.unit,
+  sweepChunk: experiments.sweepChunk,
+  trajectory: experiments.trajectory,
 } as const;
 
 export type Op = keyof typeof OPS;

@@ -1030,6 +1030,37 @@ export const MAX_SIZES: number = 100;
 /** A grid file's format tag. */
 export const GRID_FORMAT: string = "dffp-grid/1";
 
+/** Every numeric parameter by its dotted path (the share link's keys). */
+export const PARAM_PATHS: string[] = [
+  "ffp.fr_dist",
+  "ffp.alpha",
+  "dffp.fr_dist",
+  "dffp.alpha",
+  "dffp.dir_factor",
+  "dffp.dir_ratio",
+  "dffp.floor_min",
+  "dffp.ceiling_max",
+  "dffp.limit_margin",
+  "dffp.altitude_band",
+  "control.max_speed",
+  "control.t_dist",
+  "control.repulsion_gain",
+  "control.waypoint_radius",
+  "control.period_s",
+  "drone.accel_h",
+  "drone.climb_rate",
+  "drone.descent_rate",
+  "drone.accel_z",
+  "drone.yaw_rate_deg_s",
+  "drone.physics_dt_s",
+  "comms.beacon_period_s",
+  "comms.timeout_s",
+  "comms.loss",
+  "comms.latency_s",
+  "comms.noise_sigma_m",
+  "metrics.collision_distance_m"
+];
+
 /** Offsets into the per-frame state, `STATE.STRIDE` numbers per drone (src/sim/frame.rs). */
 export const STATE = {
   STRIDE: 25,

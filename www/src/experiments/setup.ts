@@ -1,0 +1,84 @@
+// Experiments and data in the page, wired in one place: the header's buttons (Experiments,
+// Edit, Export, Copy link), the Experiments view, the exports, the share links and the
+// scenario editor. main.ts calls setupData once; everything else lives in this folder.
+
+import './experiments.css';
+import type { App } from '../app';
+import type { Clock } from '../clock';
+import { byId, el } from '../dom';
+import { errorText, showError } from '../errors';
+import { experimentsApi } from './api';
+import { Editor } from './editor';
+import { exportPng, exportRuns, exportScenario, exportTrajectories } from './exports';
+import { Runner } from './run';
+import { applyLink, copyLink, isShareLink, shareUrl } from './share';
+import { ExperimentsView } from './view';
+
+export function setupData(app: App, clock: Clock) {
+  const runner = new Runner();
+  const header = document.querySelector('header');
+  const tools = el('div', { id: 'data-tools', role: 'group', 'aria-label': 'Experiments and data' });
+  const xpButton = el('button', { id: 'btn-experiments', type: 'button', 'aria-pressed': 'false', 'data-nofuzz': '', title: 'Tables 5.1 and 5.2, the sweep and your own grid, in background workers' }, 'Experiments');
+  const editButton = el('button', { id: 'btn-edit', type: 'button', 'aria-pressed': 'false', title: 'Add and move drones and waypoints; presets' }, 'Edit scenario');
+  const menu = el('details', { id: 'export-menu', class: 'menu' }, el('summary', {}, 'Export'));
+  const items: [string, string, string, () => Promise<void> | void][] = [
+    ['export-runs', 'Runs CSV', 'Both panes\' runs, one row per drone (as dffp run --csv)', () => exportRuns(app)],
+    ['export-traj', 'Trajectories CSV', 'Every drone every 0.2 s, both panes (as dffp run --trajectory)', () => exportTrajectories(app)],
+    ['export-png', 'PNG of the panes', 'Both panes as they are drawn now', () => exportPng(app)],
+    ['export-scenario', 'Scenario JSON', 'The scenario as a dffp-scenario/1 file (dffp run --scenario FILE)', () => exportScenario(app)],
+  ];
+  const box = el('div', { class: 'menu-items' });
+  for (const [id, label, title, go] of items) {
+    // Downloads leave the page's hands: the fuzzer (fuzz.ts) skips them.
+    const b = el('button', { id, type: 'button', title, 'data-nofuzz': '' }, label);
+    b.addEventListener('click', async () => {
+      menu.open = false;
+      try {
+        await go();
+      } catch (e) {
+        showError(errorText(e));
+      }
+    });
+    box.append(b);
+  }
+  menu.append(box);
+  const shareButton = el('button', { id: 'btn-share', type: 'button', title: 'Copy a link that reopens this run: scenario, parameters, seed, speed and time' }, 'Copy link');
+  tools.append(xpButton, editButton, menu, shareButton);
+  header?.append(tools);
+
+  const show = (view: 'lab' | 'experiments') => {
+    const on = view === 'experiments';
+    if (on) document.body.dataset.view = 'experiments';
+    else delete document.body.dataset.view;
+    xpButton.setAttribute('aria-pressed', String(on));
+    xpButton.textContent = on ? 'Back to the lab' : 'Experiments';
+    if (on) {
+      xpView.updateNote();
+      window.scrollTo({ top: 0 });
+    } else requestAnimationFrame(() => app.resize());
+  };
+  const xpView = new ExperimentsView(app, runner, show);
+  byId('lower').after(xpView.root);
+  xpButton.addEventListener('click', () => show(document.body.dataset.view === 'experiments' ? 'lab' : 'experiments'));
+
+  const editor = new Editor(app, editButton);
+  shareButton.addEventListener('click', () => void copyLink(app, clock, shareButton));
+
+  const api = experimentsApi(runner, (f, grid) => xpView.finished(ExperimentsView.tabOf(f, grid), f));
+  return {
+    api: { ...api, view: { show, select: (t: Parameters<ExperimentsView['select']>[0]) => xpView.select(t), run: () => xpView.run() } },
+    lab: {
+      /** A link that reopens this run exactly: scenario, changed parameters, seed, speed, time. */
+      shareUrl: () => shareUrl(app, clock),
+      editor,
+    },
+    /** Applies a share link in the address, if it is one; returns whether it was. */
+    start: async (search: string): Promise<boolean> => {
+      if (!isShareLink(search)) return false;
+      await applyLink(app, clock, search);
+      return true;
+    },
+  };
+}
+
+export type DataSetup = ReturnType<typeof setupData>;
