@@ -8,7 +8,7 @@
 //! is an empty field.
 
 use crate::error::{positive, Error, Result};
-use crate::experiments::plan::{Output, Part};
+use crate::experiments::plan::Output;
 use crate::experiments::stats::{numeric_values, NUMERIC_FIELDS};
 use crate::experiments::sweep::SweepRow;
 use crate::params::{Params, PATHS};
@@ -206,20 +206,6 @@ pub fn output_csv(out: &Output, params: &Params) -> Result<String> {
     Ok(text)
 }
 
-/// The records of a part of an experiment (a worker's share in the page): one string for a
-/// table's part, one per row for the sweep (the page puts them in rank order). Under
-/// [`runs_header_line`], in the result's order, they are [`output_csv`]'s bytes.
-pub fn part_records(part: &Part, params: &Params) -> Result<Vec<String>> {
-    match part {
-        Part::Runs(runs) => Ok(vec![runs_records(&with(runs.iter(), params))?]),
-        Part::Seeded(s) => Ok(vec![runs_records(&with(
-            s.cells.iter().flat_map(|c| c.runs.iter()),
-            params,
-        ))?]),
-        Part::Rows(rows) => rows.iter().map(|r| row_records(r, params)).collect(),
-    }
-}
-
 /// Flies `scenario` under each of `protocols` (baseline included) and writes their runs CSV:
 /// `dffp run --csv`, and the lab's export of both panes.
 pub fn fly_runs_csv(
@@ -381,63 +367,51 @@ mod tests {
     }
 
     #[test]
-    fn parts_joined_are_the_whole_file() {
+    fn records_written_apart_join_to_the_whole_file() {
+        // The page's way: each run's records written where it was flown (a worker), joined
+        // under the header in the result's order (a sweep's in rank order).
         use crate::experiments::grid::GridSpec;
         use crate::experiments::plan::{Kind, Options, Plan};
-        use crate::experiments::sweep::rank_order;
         let grid: GridSpec = crate::error::parse_json(
             r#"{"fr_dist": [50, 70], "alpha": [30], "dir_factor": [4], "dir_ratio": [0.2, 0.3]}"#,
         )
         .unwrap();
         let p = Params::default();
+        let sweep = Options {
+            grid: Some(grid),
+            seeds: Some(2),
+            ..Options::default()
+        };
+        let random = Options {
+            drones: Some(vec![3, 4]),
+            seeds: Some(2),
+            ..Options::default()
+        };
         for (kind, o) in [
-            (
-                Kind::Sweep,
-                Options {
-                    grid: Some(grid),
-                    seeds: Some(2),
-                    ..Options::default()
-                },
-            ),
+            (Kind::Sweep, sweep),
             (Kind::Table, Options::default()),
-            (
-                Kind::Random,
-                Options {
-                    drones: Some(vec![3, 4]),
-                    seeds: Some(2),
-                    ..Options::default()
-                },
-            ),
+            (Kind::Random, random),
         ] {
-            let plan = Plan::new(kind, &o).unwrap();
-            let b = plan.baselines().unwrap();
-            let mid = plan.units() / 2;
-            let parts = vec![
-                plan.run_units(0, mid, &b, 1).unwrap(),
-                plan.run_units(mid, plan.units(), &b, 1).unwrap(),
-            ];
-            let mut chunks: Vec<String> = Vec::new();
-            let mut keys = Vec::new();
-            for part in &parts {
-                chunks.extend(part_records(part, &p).unwrap());
-                if let Part::Rows(rows) = part {
-                    keys.extend(rows.iter().map(|r| (r.safe, r.total_overhead_s)));
+            let out = Plan::new(kind, &o).unwrap().run_all(1, || 0.0).unwrap();
+            let mut joined = runs_header_line().unwrap();
+            let mut add =
+                |r: &RunReport, q: &Params| joined.push_str(&runs_records(&[(r, q)]).unwrap());
+            match &out {
+                Output::Runs(runs) => runs.iter().for_each(|r| add(r, &p)),
+                Output::Seeded(s) => s
+                    .cells
+                    .iter()
+                    .flat_map(|c| &c.runs)
+                    .for_each(|r| add(r, &p)),
+                Output::Sweep(s) => {
+                    for row in &s.ranked {
+                        let q = row.setting.apply(&p);
+                        row.runs.iter().for_each(|r| add(r, &q));
+                    }
                 }
             }
-            // The page's way: the header, then the chunks (a sweep's in rank order).
-            let order: Vec<usize> = if keys.is_empty() {
-                (0..chunks.len()).collect()
-            } else {
-                rank_order(&keys)
-            };
-            let joined = runs_header_line().unwrap()
-                + &order
-                    .iter()
-                    .map(|&k| chunks[k].as_str())
-                    .collect::<String>();
-            let out = plan.assemble(parts, 0.0).unwrap();
+            assert!(joined.lines().count() > 8);
             assert_eq!(joined, output_csv(&out, &p).unwrap(), "{kind:?}");
-            assert!(joined.lines().count() > 4);
         }
     }
 

@@ -306,3 +306,202 @@ fn table_and_random_json_are_arrays_of_runs() {
     let text = String::from_utf8_lossy(&o.stdout);
     assert!(text.contains("mean") && text.contains("46.45"), "{text}");
 }
+
+#[test]
+fn seeds_give_statistics_with_intervals() {
+    let o = dffp(&["table", "--json", "--seeds", "3"], None);
+    assert!(o.status.success());
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(v["seeds"], serde_json::json!([5, 6, 7]));
+    assert_eq!(v["cells"].as_array().unwrap().len(), 15);
+    let cell = &v["cells"][2];
+    assert_eq!(
+        (cell["scenario"].as_str(), cell["protocol"].as_str()),
+        (Some("CR90"), Some("dffp"))
+    );
+    assert_eq!(cell["runs"].as_array().unwrap().len(), 3);
+    // The interval is Student's t over the three runs' overheads, worked here from the runs.
+    let x: Vec<f64> = (0..3)
+        .map(|k| cell["runs"][k]["overhead_s"].as_f64().unwrap())
+        .collect();
+    let mean = x.iter().sum::<f64>() / 3.0;
+    let sd = (x.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / 2.0).sqrt();
+    let half = 4.302652730 * sd / 3f64.sqrt();
+    let s = &cell["stats"]["overhead_s"];
+    assert!((s["mean"].as_f64().unwrap() - mean).abs() < 1e-6);
+    assert!((s["ci95"][0].as_f64().unwrap() - (mean - half)).abs() < 2e-6);
+    assert!((s["ci95"][1].as_f64().unwrap() - (mean + half)).abs() < 2e-6);
+    let worst = (0..3)
+        .map(|k| cell["runs"][k]["min_separation_m"].as_f64().unwrap())
+        .fold(f64::INFINITY, f64::min);
+    assert_eq!(cell["worst_min_separation_m"].as_f64(), Some(worst));
+    let text = String::from_utf8_lossy(&dffp(&["table", "--seeds", "3"], None).stdout).to_string();
+    assert!(
+        text.contains("3 seeds (5 to 7)") && text.contains(" ± "),
+        "{text}"
+    );
+    // dffp run --seeds: one cell; random: each seed its own mission.
+    let o = dffp(
+        &[
+            "run",
+            "--scenario",
+            "random",
+            "--drones",
+            "5",
+            "--seeds",
+            "2",
+            "--json",
+        ],
+        None,
+    );
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let runs = v["cells"][0]["runs"].as_array().unwrap();
+    assert_ne!(
+        runs[0]["drones"][0]["path_length_m"],
+        runs[1]["drones"][0]["path_length_m"]
+    );
+    fails(
+        &["table", "--seeds", "0"],
+        None,
+        "seeds: must be a whole number from 1 to 10000 (got 0)",
+    );
+    fails(
+        &["random", "--drones", "10,0"],
+        None,
+        "drones[1]: must be from 1 to 10000 (got 0)",
+    );
+}
+
+#[test]
+fn sweep_grids_from_options_and_files() {
+    let o = dffp(
+        &[
+            "sweep",
+            "--json",
+            "--fr-dist",
+            "70",
+            "--alpha",
+            "10:30:10",
+            "--dir-factor",
+            "6",
+            "--dir-ratio",
+            "0.2,0.3",
+        ],
+        None,
+    );
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(v["ranked"].as_array().unwrap().len(), 6);
+    assert_eq!(v["missions"], 24);
+    let grid = temp(
+        "g.json",
+        r#"{"format": "dffp-grid/1", "fr_dist": [70], "alpha": {"from": 10, "to": 30, "step": 10}, "dir_factor": [6], "dir_ratio": [0.2, 0.3]}"#,
+    );
+    let f: serde_json::Value =
+        serde_json::from_slice(&dffp(&["sweep", "--json", "--grid", &grid], None).stdout).unwrap();
+    assert_eq!(f["ranked"], v["ranked"]);
+    let bad = temp(
+        "bad-grid.json",
+        r#"{"alpha": {"from": 10, "to": 30, "step": 0}}"#,
+    );
+    fails(
+        &["sweep", "--grid", &bad],
+        None,
+        "bad-grid.json: alpha.step: must be greater than 0 (got 0)",
+    );
+    let typo = temp("typo-grid.json", r#"{"alhpa": [10]}"#);
+    fails(&["sweep", "--grid", &typo], None, "unknown field `alhpa`");
+    fails(
+        &["sweep", "--alpha", "10:30"],
+        None,
+        "--alpha: a range is from:to:step (got \"10:30\")",
+    );
+    fails(
+        &["sweep", "--dir-ratio", "0.2,1.5"],
+        None,
+        "grid: dir_ratio[1]: dffp.dir_ratio: must be between 0 and 1 (got 1.5)",
+    );
+}
+
+#[test]
+fn csv_files_hold_every_drone_of_every_run() {
+    let path = temp("runs.csv", "");
+    let o = dffp(&["table", "--csv", &path], None);
+    assert!(o.status.success());
+    let text = std::fs::read_to_string(&path).unwrap();
+    let mut r = csv::Reader::from_reader(text.as_bytes());
+    let head: Vec<String> = r.headers().unwrap().iter().map(String::from).collect();
+    assert_eq!(&head[..3], ["scenario", "protocol", "seed"]);
+    assert_eq!(head.len(), 3 + dffp::params::PATHS.len() + 1 + 5 + 5);
+    let rows: Vec<csv::StringRecord> = r.records().map(|x| x.unwrap()).collect();
+    assert_eq!(rows.len(), 30, "15 runs of 2 drones");
+    let runs: Vec<serde_json::Value> =
+        serde_json::from_slice(&dffp(&["table", "--json"], None).stdout).unwrap();
+    let col = |c: &str| head.iter().position(|h| h == c).unwrap();
+    for (k, row) in rows.iter().enumerate() {
+        let (run, drone) = (&runs[k / 2], &runs[k / 2]["drones"][k % 2]);
+        assert_eq!(&row[col("scenario")], run["scenario"].as_str().unwrap());
+        assert_eq!(&row[col("drone")], drone["id"].as_str().unwrap());
+        let num = |c: &str| row[col(c)].parse::<f64>().ok();
+        assert_eq!(num("overhead_s"), run["overhead_s"].as_f64());
+        assert_eq!(num("drone_path_length_m"), drone["path_length_m"].as_f64());
+    }
+    // The sweep's CSV: every mission of every setting, in rank order, each with its setting.
+    let sweep = temp("sweep.csv", "");
+    assert!(dffp(
+        &[
+            "sweep",
+            "--csv",
+            &sweep,
+            "--fr-dist",
+            "50,70",
+            "--alpha",
+            "30",
+            "--dir-factor",
+            "4",
+            "--dir-ratio",
+            "0.3"
+        ],
+        None
+    )
+    .status
+    .success());
+    let text = std::fs::read_to_string(&sweep).unwrap();
+    assert_eq!(text.lines().count(), 1 + 2 * 4 * 2);
+    assert!(
+        text.lines().nth(1).unwrap().contains(",CR90,")
+            || text.lines().nth(1).unwrap().starts_with("CR90,")
+    );
+    // A run's trajectory: a row per airborne drone every 0.2 s, from t = 0.
+    let traj = temp("traj.csv", "");
+    assert!(
+        dffp(&["run", "--scenario", "HO", "--trajectory", &traj], None)
+            .status
+            .success()
+    );
+    let text = std::fs::read_to_string(&traj).unwrap();
+    let mut lines = text.lines();
+    assert_eq!(
+        lines.next(),
+        Some("protocol,t_s,id,x_m,y_m,z_m,heading_deg,speed_m_s")
+    );
+    assert!(lines.next().unwrap().starts_with("dffp,0,"));
+    fails(
+        &[
+            "run",
+            "--scenario",
+            "HO",
+            "--trajectory",
+            &traj,
+            "--every",
+            "0",
+        ],
+        None,
+        "every: must be greater than 0",
+    );
+    fails(
+        &["table", "--csv", "/nonexistent-dir/x.csv"],
+        None,
+        "/nonexistent-dir/x.csv: cannot write",
+    );
+}

@@ -1,14 +1,17 @@
-//! One experiment (table 5.1, table 5.2, a sweep) as a list of units of work: the command line
-//! runs them on its threads, the page hands slices of them to its workers; both then assemble
-//! the result with the same function, so `dffp.table()` and `dffp table --json` print the same.
+//! One experiment (table 5.1, table 5.2, a sweep) as units of work for the command line's
+//! threads, and its assembly into the `--json` object.
 //!
 //! Units: table 5.1, one per scenario, flying its baseline and the three protocols with every
 //! seed; table 5.2, one per drone count, the baseline and D-FFP with every seed (each seed draws
 //! its own random mission: for a random mission the seed is the mission as well as the noise);
 //! the sweep, one per setting, flying every mission with every seed against baselines computed
-//! once ([`Plan::baselines`]). A unit yields whole cells, so the statistics are computed where
-//! the runs are, and assembling is concatenation (and, for the sweep, [`sweep::rank_order`]):
-//! nothing has to travel back into the core, which keeps the page's WebAssembly small.
+//! once ([`Plan::baselines`]). Assembling is concatenation, and for the sweep the ranking.
+//!
+//! The page (www/src/experiments/run.ts) splits the same way over its workers, made of the same
+//! pieces: the one-run call with a known baseline (`run_with_baseline`), the cell statistics
+//! ([`super::stats::CellSummary::of_flat`]) and the sweep row's figures
+//! ([`super::sweep::row_figures`]), so both print the same object; the e2e tests compare them.
+//! Not this module itself: its plan and assembly would cost the page's WebAssembly 10 KB.
 
 use super::grid::GridSpec;
 use super::stats::{seed_list, CellStats, SeededResult, INTERVAL};
