@@ -53,7 +53,7 @@ pub fn cell_figures(out: &Output, collision_distance_m: f64) -> Vec<CellFigures>
                     mission_time_s: mean("mission_time_s"),
                     overhead_s: mean("overhead_s"),
                     min_separation_m: mean("min_separation_m"),
-                    below: c.below_collision_runs > 0,
+                    below: c.summary.below_collision_runs > 0,
                 }
             })
             .collect(),

@@ -300,17 +300,10 @@ pub struct CellStats {
     pub scenario: String,
     /// `none`, `ffp` or `dffp`.
     pub protocol: String,
-    /// Runs that completed.
-    pub completed_runs: usize,
-    /// Runs whose minimum separation fell below the collision distance.
-    pub below_collision_runs: usize,
-    /// below_collision_runs / runs.
-    pub below_collision_share: f64,
-    /// The smallest minimum separation of any run, m.
-    pub worst_min_separation_m: Option<f64>,
-    /// Every numeric field of the reports ([`numeric_fields`]) summarised over the seeds.
-    #[ts(type = "{ [field: string]: Summary }")]
-    pub stats: FieldStats,
+    /// The figures over the seeds (their fields appear at this level in JSON).
+    #[serde(flatten)]
+    #[ts(flatten)]
+    pub summary: CellSummary,
     /// The runs, one per seed, in seed order.
     pub runs: Vec<RunReport>,
 }
@@ -324,24 +317,18 @@ impl CellStats {
     /// Summarises one cell's runs (one per seed).
     pub fn of(runs: Vec<RunReport>, collision_distance_m: f64) -> CellStats {
         let first = runs.first();
-        let scenario = first.map(|r| r.scenario.clone()).unwrap_or_default();
-        let protocol = first.map(|r| r.protocol.clone()).unwrap_or_default();
-        let s = CellSummary::of_flat(&flat_numbers(&runs), collision_distance_m);
         CellStats {
-            scenario,
-            protocol,
-            completed_runs: s.completed_runs,
-            below_collision_runs: s.below_collision_runs,
-            below_collision_share: s.below_collision_share,
-            worst_min_separation_m: s.worst_min_separation_m,
-            stats: s.stats,
+            scenario: first.map(|r| r.scenario.clone()).unwrap_or_default(),
+            protocol: first.map(|r| r.protocol.clone()).unwrap_or_default(),
+            summary: CellSummary::of_flat(&flat_numbers(&runs), collision_distance_m),
             runs,
         }
     }
 
     /// The summary of one field (`overhead_s`, `min_separation_m`, ...), if the reports have it.
     pub fn stat(&self, field: &str) -> Option<&Summary> {
-        self.stats
+        self.summary
+            .stats
             .0
             .iter()
             .find(|(k, _)| *k == field)
@@ -496,10 +483,10 @@ mod tests {
             ],
             10.0,
         );
-        assert_eq!(c.below_collision_runs, 2);
-        close(c.below_collision_share, 0.5);
-        assert_eq!(c.worst_min_separation_m, Some(8.0));
-        assert_eq!(c.completed_runs, 3);
+        assert_eq!(c.summary.below_collision_runs, 2);
+        close(c.summary.below_collision_share, 0.5);
+        assert_eq!(c.summary.worst_min_separation_m, Some(8.0));
+        assert_eq!(c.summary.completed_runs, 3);
         let o = c.stat("overhead_s").unwrap();
         assert_eq!((o.n, o.missing, o.mean), (3, 1, Some(5.0)));
         close(o.sd.unwrap(), 1.0);

@@ -181,8 +181,8 @@ pub fn seeded(title: &str, r: &SeededResult, table_5_1: bool) -> String {
             sd("overhead_s"),
             mean_ci(c.stat("min_separation_m"), 2),
             sd("min_separation_m"),
-            opt(c.worst_min_separation_m, 8, 2),
-            100.0 * c.below_collision_share
+            opt(c.summary.worst_min_separation_m, 8, 2),
+            100.0 * c.summary.below_collision_share
         ));
     }
     if table_5_1 {

@@ -555,6 +555,10 @@ scenario: string,
  */
 protocol: string, 
 /**
+ * The runs, one per seed, in seed order.
+ */
+runs: Array<RunReport>, 
+/**
  * Runs that completed.
  */
 completed_runs: number, 
@@ -573,11 +577,7 @@ worst_min_separation_m: number | null,
 /**
  * Every numeric field of the reports ([`numeric_fields`]) summarised over the seeds.
  */
-stats: { [field: string]: Summary }, 
-/**
- * The runs, one per seed, in seed order.
- */
-runs: Array<RunReport>, };
+stats: { [field: string]: Summary }, };
 
 /**
  * An experiment flown with several seeds, as `dffp table|random|run --seeds N --json` print it.
