@@ -1,7 +1,8 @@
 import { test, expect } from '@playwright/test';
 import { writeFileSync } from 'node:fs';
+import { resolve } from 'node:path';
 import type { RunReport, SweepResult } from '../src/types';
-import { cli, cliText, downloadText, open, parseCsv, readText, tmpPath } from './helpers';
+import { cli, cliText, downloadText, open, parseCsv, readText, root, tmpPath } from './helpers';
 
 test.describe.configure({ timeout: 180_000 });
 
@@ -212,4 +213,12 @@ test('the sweep view: sortable table, heatmap with feasible cells outlined, appl
   const p = await page.evaluate(() => window.dffp.lab.params());
   expect([p.dffp.fr_dist, p.dffp.alpha, p.dffp.dir_factor, p.dffp.dir_ratio]).toEqual([best.fr_dist, best.alpha, best.dir_factor, best.dir_ratio]);
   await expect(page.locator('#p-dffp-fr_dist')).toHaveValue(String(best.fr_dist));
+});
+
+test('the single file runs the experiments in its inlined workers, offline', async ({ page }) => {
+  const problems = await open(page, `file://${resolve(root, 'www/dist/dffp-lab.html')}`);
+  expect(await page.evaluate(() => window.dffp.table())).toEqual(cli(['table', '--json']));
+  const url = await page.evaluate(() => window.dffp.lab.shareUrl());
+  expect(url.startsWith('file://')).toBe(true);
+  expect(problems).toEqual([]);
 });
