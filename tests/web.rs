@@ -152,3 +152,51 @@ fn placemarks_import_like_the_command_line() {
         "x/mine.kml: no Placemark with a LineString in the KML"
     );
 }
+
+#[wasm_bindgen_test]
+fn experiment_bindings_match_the_core() {
+    use dffp::wasm::{cell_summary, run_records, trajectory_csv};
+    let req =
+        || js_sys::JSON::parse(r#"{"scenario": "HO", "protocol": "ffp", "seed": 3}"#).unwrap();
+    let native = dffp::run(
+        &dffp::scenario::builtin("HO").unwrap(),
+        dffp::Protocol::Ffp,
+        &dffp::Params::default(),
+        3,
+    )
+    .unwrap();
+    let bytes = |v: JsValue| -> Vec<u8> {
+        js_sys::Array::from(&v)
+            .iter()
+            .map(|b| b.as_f64().unwrap() as u8)
+            .collect()
+    };
+    // Flown with its own baseline, and with the baseline known: the same run, the same CSV.
+    let a = run_records(req(), None).unwrap();
+    let b = run_records(req(), native.baseline_time_s).unwrap();
+    let want = dffp::export::runs_records(&[(&native, &dffp::Params::default())]).unwrap();
+    assert_eq!(bytes(get(&a, "csv")), want.as_bytes());
+    assert_eq!(bytes(get(&b, "csv")), want.as_bytes());
+    assert_eq!(
+        js_sys::JSON::stringify(&get(&a, "result")).unwrap(),
+        js_sys::JSON::stringify(&get(&b, "result")).unwrap()
+    );
+    // The statistics from flat numbers.
+    let flat = dffp::experiments::stats::flat_numbers(&[native.clone(), native.clone()]);
+    let s = dffp::experiments::stats::CellSummary::of_flat(&flat, 10.0);
+    assert_eq!(cell_summary(flat, 10.0), s.to_flat());
+    // The trajectory starts with its header.
+    let t = String::from_utf8(trajectory_csv(req(), 1.0).unwrap()).unwrap();
+    assert!(
+        t.starts_with("protocol,t_s,id,x_m,y_m,z_m,heading_deg,speed_m_s\nffp,0,"),
+        "{t}"
+    );
+    let e = message(
+        run_records(
+            js_sys::JSON::parse(r#"{"scenario": "HO", "seed": -1}"#).unwrap(),
+            None,
+        )
+        .unwrap_err(),
+    );
+    assert!(e.starts_with("seed: must be a whole number"), "{e}");
+}
