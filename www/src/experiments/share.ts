@@ -82,23 +82,25 @@ export async function inflate(b64: string): Promise<string> {
 
 const same = (a: unknown, b: unknown) => JSON.stringify(a) === JSON.stringify(b);
 
-/** The link to this run: built-in or random by name, anything else compressed whole. */
+/** The link to this run: built-in or random by name, anything else compressed whole. Everything
+ * is read before the compression's await: by then another scenario may have been loaded. */
 export async function shareUrl(app: App, clock: Clock): Promise<string> {
   const lab = app.lab;
   const s = lab.scenario;
   const q = new URLSearchParams();
+  const [seed, time, speed, params] = [lab.seed, lab.time, clock.speed, app.params];
   const random = /^random-(\d+)$/.exec(s.name);
   const builtin = SCENARIOS.some((b) => b.name === s.name) && same(s, core.getScenario(s.name, null, null));
   if (builtin) q.set('scenario', s.name);
-  else if (random && same(s, core.getScenario('random', Number(random[1]), lab.seed))) {
+  else if (random && same(s, core.getScenario('random', Number(random[1]), seed))) {
     q.set('scenario', 'random');
     q.set('drones', random[1]!);
   } else q.set('sc', await deflate(JSON.stringify(s)));
-  q.set('seed', String(lab.seed));
-  q.set('speed', String(clock.speed));
-  q.set('t', lab.time.toFixed(2));
+  q.set('seed', String(seed));
+  q.set('speed', String(speed));
+  q.set('t', time.toFixed(2));
   for (const p of PARAM_PATHS) {
-    const v = getParam(app.params, p);
+    const v = getParam(params, p);
     if (v !== getParam(DEFAULT_PARAMS, p)) q.set(p, String(v));
   }
   const base = location.href.split(/[?#]/)[0];
