@@ -2,9 +2,13 @@
 //! number it prints comes from `dffp::sim` and `dffp::experiments`.
 
 use clap::{Parser, Subcommand};
+use dffp::experiments::grid::{Axis, GridSpec};
+use dffp::experiments::plan::{self, Kind, Options, Output, Plan};
 use dffp::experiments::shard::{merge, run_shard, Shard};
-use dffp::experiments::sweep::{self, SweepGrid, SweepResult};
-use dffp::experiments::{self, compare, tables, text};
+use dffp::experiments::stats::seed_list;
+use dffp::experiments::sweep::{self, SweepGrid};
+use dffp::experiments::{compare, tables, text};
+use dffp::export;
 use dffp::request::{resolve_run, Resolved};
 use dffp::scenario::random::{self, Area};
 use dffp::scenario::source::{is_file_name, parse_seed, ScenarioSource};
@@ -41,6 +45,13 @@ struct Common {
     /// the README), as `{"ardusim": {"enabled": true}}` in a parameters file.
     #[arg(long)]
     ardusim: bool,
+    /// Fly each cell with N seeds (--seed, --seed + 1, ...) and report mean, spread, 95 %
+    /// interval, worst case and share below the collision distance.
+    #[arg(long, value_name = "N")]
+    seeds: Option<usize>,
+    /// Also write the runs to FILE as CSV, one row per drone per run.
+    #[arg(long, value_name = "FILE")]
+    csv: Option<String>,
 }
 
 /// What `--scenario random` takes besides the seed.
@@ -94,6 +105,13 @@ enum Cmd {
         protocol: String,
         #[command(flatten)]
         random: RandomArgs,
+        /// Also write the trajectory to FILE as CSV (protocol, t_s, id, x_m, y_m, z_m,
+        /// heading_deg, speed_m_s).
+        #[arg(long, value_name = "FILE")]
+        trajectory: Option<String>,
+        /// Seconds between two trajectory rows.
+        #[arg(long, value_name = "S", default_value_t = export::TRAJECTORY_EVERY_S)]
+        every: f64,
         #[command(flatten)]
         common: Common,
     },
@@ -106,10 +124,13 @@ enum Cmd {
         #[arg(long, default_value = "ffp,dffp")]
         protocols: String,
     },
-    /// Table 5.2: D-FFP random missions of 10, 25 and 50 drones.
+    /// Table 5.2: D-FFP random missions of 10, 25 and 50 drones (or --drones 10,25,80).
     Random {
         #[command(flatten)]
         common: Common,
+        /// Drone counts, comma-separated.
+        #[arg(long, value_name = "N,N,...", value_delimiter = ',')]
+        drones: Option<Vec<usize>>,
         /// The protocols to fly (comma-separated); other than dffp, one row per protocol.
         #[arg(long, default_value = "dffp")]
         protocols: String,
@@ -136,20 +157,29 @@ enum Cmd {
         #[arg(long)]
         json: bool,
     },
-    /// Table 4.1's sweep: 81 D-FFP settings x 4 missions, ranked.
+    /// Table 4.1's sweep (81 D-FFP settings x 4 missions), or your own grid; ranked.
     Sweep {
         #[command(flatten)]
         common: Common,
-        /// Also write every mission as a CSV row to FILE.
-        #[arg(long, value_name = "FILE")]
-        csv: Option<String>,
         /// Rows to print (text mode).
         #[arg(long, default_value_t = 10)]
         top: usize,
-        /// The grid, a JSON file with the four arrays fr_dist, alpha, dir_factor, dir_ratio
-        /// (table 4.1's when absent).
+        /// A grid file (`dffp-grid/1`, see the README; each axis an array or
+        /// {"from", "to", "step"}); axes it leaves out keep table 4.1's.
         #[arg(long, value_name = "FILE")]
         grid: Option<String>,
+        /// fr_dist values: 50,60,70 or from:to:step (50:70:10); overrides the grid file's.
+        #[arg(long, value_name = "VALUES")]
+        fr_dist: Option<String>,
+        /// alpha values, as --fr-dist.
+        #[arg(long, value_name = "VALUES")]
+        alpha: Option<String>,
+        /// dir_factor values, as --fr-dist.
+        #[arg(long, value_name = "VALUES")]
+        dir_factor: Option<String>,
+        /// dir_ratio values, as --fr-dist.
+        #[arg(long, value_name = "VALUES")]
+        dir_ratio: Option<String>,
         /// Fly only the K-th of N slices (1 <= K <= N) and print it as JSON for `dffp merge`.
         #[arg(long, value_name = "K/N")]
         shard: Option<String>,
@@ -251,62 +281,143 @@ fn resolve(spec: &str, protocol: &str, random: &RandomArgs, c: &Common) -> Resul
     )
 }
 
-fn cmd_run(spec: &str, protocol: &str, random: &RandomArgs, c: &Common) -> Result<()> {
+fn write_file(path: &str, text: &str) -> Result<()> {
+    std::fs::write(path, text).map_err(|e| Error::new(format!("{path}: cannot write ({e})")))
+}
+
+/// `--csv FILE`: the runs of `out` (flown with `params`).
+fn write_csv(c: &Common, out: &Output, params: &Params) -> Result<()> {
+    match &c.csv {
+        Some(path) => write_file(path, &export::output_csv(out, params)?),
+        None => Ok(()),
+    }
+}
+
+fn cmd_run(
+    spec: &str,
+    protocol: &str,
+    random: &RandomArgs,
+    trajectory: &Option<String>,
+    every: f64,
+    c: &Common,
+) -> Result<()> {
     let r = resolve(spec, protocol, random, c)?;
-    let report = sim::run(&r.scenario, r.protocol, &r.params, r.seed)?;
-    out(&if c.json {
-        json(&report)
-    } else {
-        text::run_summary(&report)
+    if let Some(path) = trajectory {
+        let t = export::trajectory_csv(&r.scenario, &[r.protocol], &r.params, r.seed, every)?;
+        write_file(path, &t)?;
+    }
+    let (result, printed) = match c.seeds {
+        Some(n) => {
+            let res = plan::run_seeds(
+                &source(spec)?,
+                protocol,
+                &r.params,
+                &seed_list(r.seed, n)?,
+                random.drones,
+                random.area()?,
+            )?;
+            let printed = if c.json {
+                json(&res)
+            } else {
+                text::seeded(&format!("{spec} under {protocol}"), &res, false)
+            };
+            (Output::Seeded(res), printed)
+        }
+        None => {
+            let report = sim::run(&r.scenario, r.protocol, &r.params, r.seed)?;
+            let printed = if c.json {
+                json(&report)
+            } else {
+                text::run_summary(&report)
+            };
+            (Output::Runs(vec![report]), printed)
+        }
+    };
+    write_csv(c, &result, &r.params)?;
+    out(&printed);
+    Ok(())
+}
+
+/// What one experiment flies besides its parameters and seeds.
+#[derive(Default)]
+struct Extent {
+    /// Table 5.1's or 5.2's protocols, comma-separated (the thesis's when absent).
+    protocols: Option<String>,
+    /// Table 5.2's drone counts.
+    drones: Option<Vec<usize>>,
+    /// The sweep's grid.
+    grid: Option<GridSpec>,
+    /// Sweep rows to print.
+    top: usize,
+}
+
+/// Table 5.1, table 5.2 or a sweep: the core's plan on every core.
+fn cmd_experiment(kind: Kind, c: &Common, x: Extent) -> Result<()> {
+    let seed = parse_seed(&c.seed)?;
+    let params = params_with(&c.params, c.ardusim)?;
+    let protocols = x
+        .protocols
+        .as_deref()
+        .map(|p| p.split(',').map(|s| s.trim().to_string()).collect());
+    let opts = Options {
+        params: Some(params.clone()),
+        seed: Some(seed as f64),
+        seeds: c.seeds,
+        drones: x.drones,
+        grid: x.grid,
+        protocols,
+    };
+    let t0 = Instant::now();
+    let plan = Plan::new(kind, &opts)?;
+    let result = plan.run_all(sweep::default_threads(), || t0.elapsed().as_secs_f64())?;
+    write_csv(c, &result, &params)?;
+    if c.json {
+        out(&json(&result));
+        return Ok(());
+    }
+    let cd = params.metrics.collision_distance_m;
+    let flown: Vec<Protocol> = plan
+        .protocols
+        .iter()
+        .copied()
+        .filter(|&p| p != Protocol::None)
+        .collect();
+    let thesis = match kind {
+        Kind::Table => flown == [Protocol::Ffp, Protocol::Dffp],
+        _ => flown == [Protocol::Dffp] && plan.sizes == experiments_sizes(),
+    };
+    let lookahead = params.metrics.lookahead_s;
+    out(&match (&result, kind) {
+        (Output::Runs(runs), Kind::Table) if thesis => format!(
+            "{}\n\n{}",
+            text::table_5_1(runs, seed, cd),
+            tables::field_metrics(runs, lookahead)
+        ),
+        (Output::Runs(runs), Kind::Table) => format!(
+            "{}\n\n{}",
+            tables::table_of(runs, &flown, seed),
+            tables::field_metrics(runs, lookahead)
+        ),
+        (Output::Runs(runs), _) if thesis => format!(
+            "{}\n\n{}",
+            text::table_5_2(runs, seed),
+            tables::field_metrics(runs, lookahead)
+        ),
+        (Output::Runs(runs), _) => format!(
+            "{}\n\n{}",
+            tables::random_of(runs, seed),
+            tables::field_metrics(runs, lookahead)
+        ),
+        (Output::Seeded(s), Kind::Table) => text::seeded("Table 5.1 on this model", s, thesis),
+        (Output::Seeded(s), _) => text::seeded("Table 5.2 on this model", s, false),
+        (Output::Sweep(s), _) => text::sweep(s, x.top, cd),
     });
     Ok(())
 }
 
-fn cmd_table(c: &Common, protocols: &str) -> Result<()> {
-    let seed = parse_seed(&c.seed)?;
-    let params = params_with(&c.params, c.ardusim)?;
-    let protocols = Protocol::parse_list(protocols)?;
-    let thesis = protocols == [Protocol::Ffp, Protocol::Dffp];
-    let runs = experiments::table_of(&params, seed, &protocols)?;
-    out(&if c.json {
-        json(&runs)
-    } else if thesis {
-        format!(
-            "{}\n\n{}",
-            text::table_5_1(&runs, seed, params.metrics.collision_distance_m),
-            tables::field_metrics(&runs, params.metrics.lookahead_s)
-        )
-    } else {
-        format!(
-            "{}\n\n{}",
-            tables::table_of(&runs, &protocols, seed),
-            tables::field_metrics(&runs, params.metrics.lookahead_s)
-        )
-    });
-    Ok(())
-}
-
-fn cmd_random(c: &Common, protocols: &str) -> Result<()> {
-    let seed = parse_seed(&c.seed)?;
-    let params = params_with(&c.params, c.ardusim)?;
-    let protocols = Protocol::parse_list(protocols)?;
-    let runs = experiments::random_table_of(&params, seed, &protocols)?;
-    out(&if c.json {
-        json(&runs)
-    } else if protocols == [Protocol::Dffp] {
-        format!(
-            "{}\n\n{}",
-            text::table_5_2(&runs, seed),
-            tables::field_metrics(&runs, params.metrics.lookahead_s)
-        )
-    } else {
-        format!(
-            "{}\n\n{}",
-            tables::random_of(&runs, seed),
-            tables::field_metrics(&runs, params.metrics.lookahead_s)
-        )
-    });
-    Ok(())
+/// Table 5.2's own drone counts.
+fn experiments_sizes() -> Vec<usize> {
+    dffp::experiments::random_sizes()
 }
 
 fn cmd_compare(
@@ -342,76 +453,66 @@ fn cmd_compare(
     Ok(())
 }
 
-/// A sweep of `grid` on every core, timed.
-fn run_sweep(grid: &SweepGrid, params: &Params, seed: u64) -> Result<SweepResult> {
-    let t0 = Instant::now();
-    let rows = sweep::sweep(grid, params, seed, sweep::default_threads())?;
-    Ok(SweepResult::from_rows(rows, t0.elapsed().as_secs_f64()))
-}
-
-/// `--grid FILE`, or table 4.1's grid.
-fn load_grid(path: &Option<String>) -> Result<SweepGrid> {
-    match path {
-        None => Ok(SweepGrid::default()),
-        Some(p) => dffp::error::parse_json(&read_file(p)?).map_err(|e| e.context(p)),
-    }
-}
-
-fn sweep_csv(result: &SweepResult) -> String {
-    let mut text = String::from("fr_dist,alpha,dir_factor,dir_ratio,mission,completed,mission_time_s,baseline_time_s,overhead_s,min_separation_m,possible_collisions\n");
-    for r in &result.ranked {
-        for m in &r.runs {
-            let f = |v: Option<f64>| v.map(|x| x.to_string()).unwrap_or_default();
-            text.push_str(&format!(
-                "{},{},{},{},{},{},{},{},{},{},{}\n",
-                r.setting.fr_dist,
-                r.setting.alpha,
-                r.setting.dir_factor,
-                r.setting.dir_ratio,
-                m.scenario,
-                m.completed,
-                f(m.mission_time_s),
-                f(m.baseline_time_s),
-                f(m.overhead_s),
-                f(m.min_separation_m),
-                m.possible_collisions
-            ));
+/// `--grid FILE` and the four axis options (which override the file's).
+fn sweep_grid(
+    file: &Option<String>,
+    axes: [(&str, &Option<String>); 4],
+) -> Result<Option<GridSpec>> {
+    let mut g = match file {
+        Some(path) => {
+            let spec = GridSpec::from_json(&read_file(path)?).map_err(|e| e.context(path))?;
+            // Checked here too, so that a bad range names the file (the core checks again
+            // against the run's parameters).
+            spec.resolve(&Params::default())
+                .map_err(|e| e.context(path))?;
+            Some(spec)
+        }
+        None => None,
+    };
+    for (name, text) in axes {
+        let Some(text) = text else { continue };
+        let axis = Some(Axis::parse(&format!("--{}", name.replace('_', "-")), text)?);
+        let spec = g.get_or_insert_with(GridSpec::default);
+        match name {
+            "fr_dist" => spec.fr_dist = axis,
+            "alpha" => spec.alpha = axis,
+            "dir_factor" => spec.dir_factor = axis,
+            _ => spec.dir_ratio = axis,
         }
     }
-    text
+    Ok(g)
 }
 
-fn cmd_sweep(
-    c: &Common,
-    csv: &Option<String>,
-    top: usize,
-    grid: &Option<String>,
-    shard: &Option<String>,
-) -> Result<()> {
+/// `dffp sweep`: the whole grid, or with `--shard K/N` its K-th slice for `dffp merge`.
+fn cmd_sweep(c: &Common, grid: Option<GridSpec>, top: usize, shard: &Option<String>) -> Result<()> {
+    let Some(k_of_n) = shard else {
+        return cmd_experiment(
+            Kind::Sweep,
+            c,
+            Extent {
+                grid,
+                top,
+                ..Extent::default()
+            },
+        );
+    };
+    if c.seeds.is_some() || c.csv.is_some() {
+        return Err(Error::field(
+            "--shard",
+            "takes neither --seeds nor --csv (merge the shards, then export)",
+        ));
+    }
     let seed = parse_seed(&c.seed)?;
     let params = params_with(&c.params, c.ardusim)?;
-    let grid = load_grid(grid)?;
-    if let Some(k_of_n) = shard {
-        let shard = Shard::parse(k_of_n)?;
-        out(&run_shard(
-            &grid,
-            &params,
-            seed,
-            shard,
-            sweep::default_threads(),
-        )?);
-        return Ok(());
-    }
-    let result = run_sweep(&grid, &params, seed)?;
-    if let Some(path) = csv {
-        std::fs::write(path, sweep_csv(&result))
-            .map_err(|e| Error::new(format!("{path}: cannot write ({e})")))?;
-    }
-    out(&if c.json {
-        json(&result)
-    } else {
-        text::sweep(&result, top, params.metrics.collision_distance_m)
-    });
+    let grid = grid.unwrap_or_default().resolve(&params)?;
+    let shard = Shard::parse(k_of_n)?;
+    out(&run_shard(
+        &grid,
+        &params,
+        seed,
+        shard,
+        sweep::default_threads(),
+    )?);
     Ok(())
 }
 
@@ -516,7 +617,14 @@ fn cmd_bench(as_json: bool, seconds: f64) -> Result<()> {
             real_time_factor: sim_s / wall,
         });
     }
-    let sweep_wall = run_sweep(&SweepGrid::default(), &params, random::DEFAULT_SEED)?.wall_time_s;
+    let t0 = Instant::now();
+    sweep::sweep(
+        &SweepGrid::default(),
+        &params,
+        random::DEFAULT_SEED,
+        sweep::default_threads(),
+    )?;
+    let sweep_wall = t0.elapsed().as_secs_f64();
     if as_json {
         out(&json(
             &serde_json::json!({ "random_dffp": rows, "sweep_missions": 324, "sweep_wall_s": sweep_wall }),
@@ -605,10 +713,31 @@ pub fn main() -> ExitCode {
             scenario,
             protocol,
             random,
+            trajectory,
+            every,
             common,
-        } => cmd_run(scenario, protocol, random, common),
-        Cmd::Table { common, protocols } => cmd_table(common, protocols),
-        Cmd::Random { common, protocols } => cmd_random(common, protocols),
+        } => cmd_run(scenario, protocol, random, trajectory, *every, common),
+        Cmd::Table { common, protocols } => cmd_experiment(
+            Kind::Table,
+            common,
+            Extent {
+                protocols: Some(protocols.clone()),
+                ..Extent::default()
+            },
+        ),
+        Cmd::Random {
+            common,
+            protocols,
+            drones,
+        } => cmd_experiment(
+            Kind::Random,
+            common,
+            Extent {
+                protocols: Some(protocols.clone()),
+                drones: drones.clone(),
+                ..Extent::default()
+            },
+        ),
         Cmd::Compare {
             protocols,
             scenarios,
@@ -619,11 +748,23 @@ pub fn main() -> ExitCode {
         } => cmd_compare(protocols, scenarios, *seeds, params, *ardusim, *json),
         Cmd::Sweep {
             common,
-            csv,
             top,
             grid,
+            fr_dist,
+            alpha,
+            dir_factor,
+            dir_ratio,
             shard,
-        } => cmd_sweep(common, csv, *top, grid, shard),
+        } => sweep_grid(
+            grid,
+            [
+                ("fr_dist", fr_dist),
+                ("alpha", alpha),
+                ("dir_factor", dir_factor),
+                ("dir_ratio", dir_ratio),
+            ],
+        )
+        .and_then(|g| cmd_sweep(common, g, *top, shard)),
         Cmd::Merge { files } => files
             .iter()
             .map(|f| Ok((f.clone(), read_file(f)?)))

@@ -9,7 +9,7 @@
 //! JSON text and are never re-read as numbers, so the merge cannot change a digit.
 #![cfg(not(target_arch = "wasm32"))]
 
-use super::sweep::{missions, rank_key, rank_order, run_settings, SweepGrid, SweepRow};
+use super::sweep::{missions, rank_order, run_settings, SweepGrid, SweepRow};
 use crate::error::{parse_json, Error, Result};
 use crate::params::Params;
 use serde::{Deserialize, Serialize};
@@ -92,7 +92,15 @@ pub fn run_shard(
         .map(|(i, s)| (i, *s))
         .unzip();
     let t0 = std::time::Instant::now();
-    let rows = run_settings(&mine, &missions(params, seed)?, params, seed, threads)?;
+    let seeds = [seed];
+    let rows = run_settings(
+        &mine,
+        &missions(params, &seeds)?,
+        params,
+        &seeds,
+        false,
+        threads,
+    )?;
     let out = ShardOut {
         format: SHARD_FORMAT,
         shard: [shard.k, shard.n],
@@ -258,27 +266,28 @@ pub fn merge(files: &[(String, String)]) -> Result<String> {
         )));
     }
     // Grid order, then the sweep's own ranking (stable: equal rows keep grid order).
-    let mut rows: Vec<(usize, &RawValue, (bool, f64), usize)> = Vec::new();
+    // (grid index, the row as written, its rank key (safe, total overhead), missions)
+    type Row<'a> = (usize, &'a RawValue, (bool, Option<f64>), usize);
+    let mut rows: Vec<Row> = Vec::new();
     let mut wall = 0.0;
     for (name, s) in &read {
         wall += s.wall_time_s;
         for r in &s.rows {
             let f: RankFields = parse_json(r.row.get())
                 .map_err(|e| e.context(format!("{name}: rows[{}]", r.index)))?;
-            rows.push((
-                r.index,
-                &r.row,
-                rank_key(f.safe, f.total_overhead_s),
-                f.runs.len(),
-            ));
+            rows.push((r.index, &r.row, (f.safe, f.total_overhead_s), f.runs.len()));
         }
     }
     rows.sort_by_key(|r| r.0);
-    rows.sort_by(|a, b| rank_order(a.2, b.2));
+    let keys: Vec<(bool, Option<f64>)> = rows.iter().map(|r| r.2).collect();
+    let rows: Vec<_> = rank_order(&keys)
+        .into_iter()
+        .filter_map(|k| rows.get(k))
+        .collect();
     let merged = Merged {
         missions: rows.iter().map(|r| r.3).sum(),
         wall_time_s: wall,
-        safe_settings: rows.iter().filter(|r| !r.2 .0).count(),
+        safe_settings: rows.iter().filter(|r| r.2 .0).count(),
         ranked: rows.iter().map(|r| r.1).collect(),
     };
     serde_json::to_string(&merged).map_err(|e| Error::new(format!("cannot write the merge ({e})")))

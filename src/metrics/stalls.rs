@@ -128,7 +128,7 @@ impl Stalls {
 }
 
 /// How a run ended, as `run --json` reports it.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, TS)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, serde::Deserialize, TS)]
 #[serde(rename_all = "snake_case")]
 pub enum Ended {
     /// Every cooperating drone reached its last waypoint.

@@ -7,7 +7,7 @@ use crate::metrics::stalls::Ended;
 use crate::params::Params;
 use crate::protocol::Protocol;
 use crate::scenario::Scenario;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 use ts_rs::TS;
 
 impl World {
@@ -107,11 +107,13 @@ impl World {
 
 /// What the no-avoidance run of a scenario gives the others: its mission time (for the
 /// overhead) and its conflicts (for the domino effect parameter).
-#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, TS)]
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize, TS)]
 pub struct Baseline {
     /// Mission time with protocol `none`, s; null if even that does not complete.
     pub time_s: Option<f64>,
     /// Conflict events with protocol `none`.
+    // A JavaScript number: serde-wasm-bindgen sends u64 as one (exact below 2^53).
+    #[ts(type = "number")]
     pub conflicts: u64,
 }
 
@@ -121,14 +123,17 @@ pub fn round6(x: f64) -> f64 {
     (x * 1e6).round() / 1e6
 }
 
-/// The figures of one run, exactly what `dffp run --json` and `dffp.run()` print.
-#[derive(Debug, Clone, PartialEq, Serialize, TS)]
+/// The figures of one run, exactly what `dffp run --json` and `dffp.run()` print (read back
+/// when the page hands a worker's runs to the core to assemble or export).
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize, TS)]
 pub struct RunReport {
     /// Scenario name.
     pub scenario: String,
     /// `none`, `ffp` or `dffp`.
     pub protocol: String,
     /// Seed of the noise and loss draws.
+    // A JavaScript number: serde-wasm-bindgen sends u64 as one (exact below 2^53).
+    #[ts(type = "number")]
     pub seed: u64,
     /// Every cooperating drone reached its last waypoint within the time limit.
     pub completed: bool,
@@ -141,8 +146,12 @@ pub struct RunReport {
     /// Smallest 3-D distance between two airborne drones, m; null with fewer than two.
     pub min_separation_m: Option<f64>,
     /// Distinct pairs of airborne drones that came closer than 10 m.
+    // A JavaScript number: serde-wasm-bindgen sends u64 as one (exact below 2^53).
+    #[ts(type = "number")]
     pub possible_collisions: u64,
     /// Times a pair entered the collision distance (a loss of separation, LoS).
+    // A JavaScript number: serde-wasm-bindgen sends u64 as one (exact below 2^53).
+    #[ts(type = "number")]
     pub los_events: u64,
     /// Pair-seconds inside the collision distance, s.
     pub los_time_s: f64,
@@ -150,6 +159,8 @@ pub struct RunReport {
     pub max_intrusion: f64,
     /// Times a pair entered conflict: predicted, by straight lines, to come inside R within
     /// `metrics.lookahead_s`.
+    // A JavaScript number: serde-wasm-bindgen sends u64 as one (exact below 2^53).
+    #[ts(type = "number")]
     pub conflicts: u64,
     /// Intrusion prevention rate, (conflicts - los_events) / conflicts; null with no conflict.
     pub ipr: Option<f64>,
@@ -171,7 +182,7 @@ pub struct RunReport {
 }
 
 /// One stall.
-#[derive(Debug, Clone, PartialEq, Serialize, TS)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, TS)]
 pub struct StallReport {
     /// Drone id.
     pub id: String,
@@ -185,7 +196,7 @@ pub struct StallReport {
 }
 
 /// One drone's figures.
-#[derive(Debug, Clone, Default, PartialEq, Serialize, TS)]
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize, TS)]
 pub struct DroneReport {
     /// Drone id.
     pub id: String,
@@ -196,12 +207,16 @@ pub struct DroneReport {
     /// Its smallest distance to another airborne drone, m.
     pub min_separation_m: Option<f64>,
     /// LoS entries of the pairs it is in.
+    // A JavaScript number: serde-wasm-bindgen sends u64 as one (exact below 2^53).
+    #[ts(type = "number")]
     pub los_events: u64,
     /// Seconds in LoS, summed over the pairs it is in, s.
     pub los_time_s: f64,
     /// Its deepest intrusion, (R - d_min) / R, 0 when none.
     pub max_intrusion: f64,
     /// Conflict entries of the pairs it is in.
+    // A JavaScript number: serde-wasm-bindgen sends u64 as one (exact below 2^53).
+    #[ts(type = "number")]
     pub conflicts: u64,
     /// Planned / flown path length; null if it did not finish.
     pub route_efficiency: Option<f64>,
@@ -222,6 +237,9 @@ pub fn run(
 }
 
 /// The no-avoidance run of `scenario`: its mission time and conflicts.
+// Not inlined: the experiments call it from several places, and each inlined copy of a whole
+// run would add kilobytes to the page's WebAssembly.
+#[inline(never)]
 pub fn baseline(scenario: &Scenario, params: &Params, seed: u64) -> Result<Baseline> {
     let mut w = World::new(scenario, Protocol::None, params, seed)?;
     w.run_to_end();
@@ -233,11 +251,15 @@ pub fn baseline(scenario: &Scenario, params: &Params, seed: u64) -> Result<Basel
 }
 
 /// The no-avoidance mission time of `scenario`, s (None if even that does not complete).
+// Not inlined: the experiments call it from several places, and each inlined copy of a whole
+// run would add kilobytes to the page's WebAssembly.
+#[inline(never)]
 pub fn baseline_time(scenario: &Scenario, params: &Params, seed: u64) -> Result<Option<f64>> {
     Ok(baseline(scenario, params, seed)?.time_s)
 }
 
 /// As [`run`], with the baseline already known.
+#[inline(never)]
 pub fn run_with_baseline(
     scenario: &Scenario,
     protocol: Protocol,

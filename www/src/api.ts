@@ -12,7 +12,7 @@ import type { GuidePanel } from './guide';
 import type { Help } from './help';
 import type { Inspector } from './inspector';
 import type { LawPlots } from './lawplots';
-import { STATE, STATUS, type Params, type RandomArea, type RunReport, type Scenario, type ScenarioInfo } from './types';
+import { SCENARIOS, STATE, STATUS, type Params, type RandomArea, type RunReport, type Scenario, type ScenarioInfo } from './types';
 
 /** The teaching parts of the page, for the scripting API. */
 export interface Teaching {
@@ -32,7 +32,7 @@ export function makeApi(app: App, clock: Clock, teach: Teaching, fuzzer: () => F
   return {
     version: core.version(),
     /** The built-in scenarios: [{name, description, drones}]. */
-    scenarios: () => core.scenarios() as ScenarioInfo[],
+    scenarios: (): ScenarioInfo[] => structuredClone(SCENARIOS),
     /** `dffp run --json` in a worker: {scenario, protocol?, params?, seed?, drones?}. */
     run: (req: unknown) => app.pool.call('run', { request: req }) as Promise<RunReport>,
     lab: {

@@ -17,7 +17,7 @@ import { SeparationChart } from './charts';
 import { Sliders, scenarioButtons } from './controls';
 import { renderMetrics } from './metrics';
 import { drawsLobe, shortName, title } from './protocols';
-import { STATE, STATUS, type Baseline, type Inspection, type ParamInfo, type Params, type ProtocolName, type Scenario, type ScenarioInfo } from './types';
+import { DEFAULT_PARAMS, SCENARIOS, SLIDERS, STATE, STATUS, type Baseline, type Inspection, type Params, type ProtocolName, type Scenario } from './types';
 export { TITLES } from './protocols';
 
 /** A jump in time costing more drone-steps than this (about a tenth of a second) goes by
@@ -75,17 +75,19 @@ export class App {
   private cache: { key: string; value: (Inspection | null)[] } = { key: '', value: [] };
   firstFrameAt: number | null = null;
   frames = 0;
+  /** Drawn over each pane after it (the scenario editor's waypoints). */
+  readonly overlays: ((ctx: CanvasRenderingContext2D, pane: number, view: View) => void)[] = [];
 
   constructor() {
-    this.defaults = core.defaultParams() as Params;
+    this.defaults = structuredClone(DEFAULT_PARAMS);
     this.params = structuredClone(this.defaults);
     this.canvases = Array.from(document.querySelectorAll<HTMLCanvasElement>('.pane canvas.plan-canvas'));
     this.sideCanvases = Array.from(document.querySelectorAll<HTMLCanvasElement>('.pane canvas.side-canvas'));
     this.views = this.canvases.map(() => new View());
     this.sideViews = this.sideCanvases.map(() => new SideView());
     this.chart = new SeparationChart(byId('chart'));
-    this.buttons = scenarioButtons(core.scenarios() as ScenarioInfo[], (n) => this.loadNamed(n));
-    this.sliders = new Sliders(core.sliders() as ParamInfo[], (path, v) => this.applyParams(withParam(this.params, path, v)));
+    this.buttons = scenarioButtons(SCENARIOS, (n) => this.loadNamed(n));
+    this.sliders = new Sliders(SLIDERS, (path, v) => this.applyParams(withParam(this.params, path, v)));
     this.sliders.show(this.params);
     byId('defaults').addEventListener('click', () => this.applyParams(structuredClone(this.defaults)));
     for (const c of [...this.canvases, ...this.sideCanvases]) new ResizeObserver(() => this.resize(false)).observe(c);
@@ -374,6 +376,7 @@ export class App {
       ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
       const sel = this.selected === null ? null : { drone: this.selected, inspection: ins[k] ?? null };
       drawPane(ctx, p, this.lab.scenario, this.views[k]!, this.params, drawsLobe(p.protocol) ? this.field : null, opt, sel);
+      for (const o of this.overlays) o(ctx, k, this.views[k]!);
       const side = this.sideCanvases[k];
       const sctx = side?.getContext('2d');
       if (side && sctx) {

@@ -14,6 +14,7 @@ import { LawPlots } from './lawplots';
 import { wireProjector } from './projector';
 import { wireScrub } from './scrub';
 import { wireViews } from './views';
+import { setupData, type DataSetup } from './experiments/setup';
 import { Clock } from './clock';
 import { loadCore } from './core';
 import { wireDrag, wireSideDrag } from './drag';
@@ -25,7 +26,7 @@ import { applyUrl, fuzzSeed } from './url';
 
 declare global {
   interface Window {
-    dffp: Api;
+    dffp: Api & DataSetup['api'] & { lab: Api['lab'] & DataSetup['lab'] };
   }
 }
 
@@ -52,9 +53,11 @@ async function main(): Promise<void> {
     announcer: new Announcer(app),
   };
   new Keyboard(app, clock, teach.inspector, () => teach.help.open());
-  applyUrl(app, clock, location.search);
+  const data = setupData(app, clock);
+  if (!(await data.start(location.search))) applyUrl(app, clock, location.search);
   let fuzzer: Fuzzer | null = null;
-  window.dffp = makeApi(app, clock, teach, () => fuzzer);
+  const api = makeApi(app, clock, teach, () => fuzzer);
+  window.dffp = { ...api, ...data.api, lab: { ...api.lab, ...data.lab } };
   requestAnimationFrame(clock.frame);
   const seed = fuzzSeed(location.search);
   if (seed !== null) fuzzer = new Fuzzer(seed, () => teach.help.closeAll());

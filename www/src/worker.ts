@@ -4,12 +4,18 @@
 
 import init, * as core from '../pkg/dffp.js';
 import type { Baseline } from './types';
+import * as experiments from './experiments/ops';
 
 /** The operations a worker answers; each takes and returns plain JSON-like values. */
 export const OPS = {
-  baselineTime: (a: { scenario: unknown; params: unknown; seed: number }) => (core.baseline(a.scenario, a.params, a.seed) as Baseline).time_s,
   baseline: (a: { scenario: unknown; params: unknown; seed: number }) => core.baseline(a.scenario, a.params, a.seed) as Baseline,
   run: (a: { request: unknown }) => core.run(a.request),
+  // The experiments view and dffp.table/random/sweep (www/src/experiments/).
+  fly: (a: { request: experiments.RunRequest; baseline?: Baseline }) => experiments.fly(a.request, a.baseline),
+  missionBaseline: (a: { request: experiments.RunRequest }) => experiments.baseline(a.request),
+  unit: experiments.unit,
+  sweepChunk: experiments.sweepChunk,
+  trajectory: experiments.trajectory,
 } as const;
 
 export type Op = keyof typeof OPS;
