@@ -101,8 +101,9 @@ test('Tab to a drone, the arrow keys move it in both panes, and it is let go wit
   await open(page, './?scenario=CR90');
   await page.evaluate(() => window.dffp.lab.seek(100));
   const L = await page.evaluate(() => window.dffp.lab.layout());
-  // From the last control before the panes, Tab reaches the first drone of the left pane.
-  await page.locator('#show-trails').focus();
+  // From the left pane's protocol picker, the last control before its plan, Tab reaches the
+  // first drone of the left pane.
+  await page.locator('.pane[data-pane="0"] .picker select').focus();
   await page.keyboard.press('Tab');
   await expect(page.locator('.pane[data-pane="0"] .drone-key').first()).toBeFocused();
   expect(await page.evaluate(() => window.dffp.lab.selected())).toEqual({ drone: 0, pane: 0 });

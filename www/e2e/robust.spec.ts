@@ -118,7 +118,7 @@ for (const [what, fire] of [
     await page.evaluate((fire) => {
       if (fire === 'blur') window.dispatchEvent(new Event('blur'));
       else {
-        const c = document.querySelectorAll('canvas')[1]!;
+        const c = document.querySelector('.pane[data-pane="1"] canvas.plan-canvas')!;
         // The mouse is pointer 1 in Chromium.
         c.dispatchEvent(new PointerEvent(fire, { pointerId: 1, bubbles: true }));
       }
