@@ -12,7 +12,7 @@ shift || true
 targets=("$@")
 [ ${#targets[@]} -gt 0 ] || targets=(scenario params kml step)
 rustup toolchain list | grep -q '^nightly' || rustup toolchain install nightly --profile minimal
-command -v cargo-fuzz > /dev/null || cargo install cargo-fuzz --locked
+command -v cargo-fuzz > /dev/null || cargo install cargo-fuzz
 cd fuzz
 for t in "${targets[@]}"; do
   mkdir -p "corpus/$t"
