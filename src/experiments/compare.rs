@@ -2,24 +2,20 @@
 //! and random missions, over many seeds, with the thesis's figures and the field's. Native only
 //! (threads); each run is the same as `dffp run` gives for that scenario, protocol and seed.
 //!
-//! Stalls are counted here, not in the core: a flying drone stalls when its distance to its
-//! current waypoint has not shrunk by a metre for [`STALL_S`] (issue 9's definition, checked
-//! once a simulated second). `unfinished` counts the drones that never reached their last
-//! waypoint within the time limit.
+//! Stalls are the core's (`metrics::stalls`: no progress toward the current waypoint for
+//! `metrics.stall_s`); `unfinished` counts the drones that never reached their last waypoint
+//! within the time limit.
 
-use super::text::opt;
+use super::text::{opt, stalled_drones};
 use super::CANONICAL;
 use crate::error::{Error, Result};
 use crate::params::Params;
 use crate::protocol::Protocol;
 use crate::scenario::{builtin, hard::HARD_NAMES, random, Scenario};
-use crate::sim::{baseline, round6, Baseline, RunReport, Status, World};
+use crate::sim::{baseline, round6, Baseline, RunReport, World};
 use serde::Serialize;
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::Mutex;
-
-/// A flying drone that has not come a metre closer to its waypoint for this long has stalled, s.
-pub const STALL_S: f64 = 30.0;
 
 /// One case of the comparison: a built-in scenario, or random missions of N drones (drawn
 /// from each seed).
@@ -96,18 +92,18 @@ pub fn parse_cases(list: &str) -> Result<Vec<Case>> {
     Ok(out)
 }
 
-/// One run with what the core's report does not hold: the drones that stalled.
+/// One run with the counts the comparison sums.
 #[derive(Debug, Clone, Serialize)]
 pub struct Outcome {
     /// The run's report, as `dffp run --json`.
     pub report: RunReport,
-    /// Drones that stalled at least once ([`STALL_S`]).
+    /// Drones that stalled at least once (`metrics.stall_s`).
     pub stalled: u64,
     /// Drones that never reached their last waypoint.
     pub unfinished: u64,
 }
 
-/// Flies one run to its end, watching for stalls.
+/// Flies one run to its end: `dffp run`'s report, its stalled drones and its unfinished ones.
 pub fn fly(
     scenario: &Scenario,
     protocol: Protocol,
@@ -116,41 +112,12 @@ pub fn fly(
     base: &Baseline,
 ) -> Result<Outcome> {
     let mut w = World::new(scenario, protocol, params, seed)?;
-    let n = scenario.drones.len();
-    let (mut best, mut since, mut wp) = (vec![f64::INFINITY; n], vec![0.0; n], vec![0usize; n]);
-    let mut stalled = vec![false; n];
-    let every = (1.0 / params.drone.physics_dt_s).round().max(1.0) as u64;
-    while !w.done() {
-        w.step();
-        if w.tick() % every != 0 {
-            continue;
-        }
-        let t = w.time_s();
-        for (i, (d, spec)) in w.drones().iter().zip(&scenario.drones).enumerate() {
-            let (Some(b), Some(s), Some(k), Some(st)) = (
-                best.get_mut(i),
-                since.get_mut(i),
-                wp.get_mut(i),
-                stalled.get_mut(i),
-            ) else {
-                continue;
-            };
-            let target = spec.route.get(d.waypoint).copied().unwrap_or_default();
-            let dist = d.craft.pos.distance(glam::DVec3::from_array(target));
-            if d.status != Status::Flying || d.waypoint != *k {
-                (*b, *s, *k) = (dist, t, d.waypoint);
-            } else if dist < *b - 1.0 {
-                (*b, *s) = (dist, t);
-            } else if t - *s >= STALL_S {
-                *st = true;
-            }
-        }
-    }
+    w.run_to_end();
     let report = w.report(Some(base));
     let unfinished = report.drones.iter().filter(|d| d.time_s.is_none()).count() as u64;
     Ok(Outcome {
+        stalled: stalled_drones(&report) as u64,
         report,
-        stalled: stalled.iter().filter(|&&s| s).count() as u64,
         unfinished,
     })
 }

@@ -12,7 +12,10 @@ test('a minute of fuzzing leaves a live page with the CLI numbers', async ({ pag
     window.dffp.fuzz.stop();
     return window.dffp.fuzz.stats();
   });
-  expect(stats!.actions).toBeGreaterThan(3000);
+  // The fuzzer acts every frame, so its count follows the frame rate: about 1,900 on a loaded
+  // 2-core machine, 3,000 and more on a quiet one. 1,000 (the random run in 90 s) says
+  // it really drove the page.
+  expect(stats!.actions).toBeGreaterThan(1000);
   expect(problems).toEqual([]);
   // What a reader sees (innerText), not hidden templates: a NaN there is a NaN shown. The error
   // banner is left out: it quotes what the fuzzer typed ("got \"NaN\"").
