@@ -63,6 +63,17 @@ test('table 5.1 in the page equals dffp table --json, beside the thesis, below-d
   expect(await page.evaluate(() => window.dffp.lab.scenario().name)).toBe('HO');
 });
 
+test('the tables with any protocols and seeds equal the command line\'s', async ({ page }) => {
+  await open(page, './');
+  const t = await page.evaluate(() => window.dffp.table({ protocols: ['ffp', 'dffp', 'sdffp', 'orca'], seeds: 2 }));
+  expect(t).toEqual(cli(['table', '--json', '--protocols', 'ffp,dffp,sdffp,orca', '--seeds', '2']));
+  expect((t as { cells: unknown[] }).cells).toHaveLength(5 * 5);
+  const r = await page.evaluate(() => window.dffp.random({ protocols: ['dffp', 'orca'], drones: [8, 12] }));
+  expect(r).toEqual(cli(['random', '--json', '--protocols', 'dffp,orca', '--drones', '8,12']));
+  const e = await page.evaluate(() => window.dffp.table({ protocols: ['ffp', 'dfp'] }).then(() => '', (x: Error) => x.message));
+  expect(e).toBe('table: protocols[1]: unknown protocol "dfp" (expected none, ffp, dffp, sdffp or orca)');
+});
+
 test('bad options get the command line\'s one-line messages', async ({ page }) => {
   await open(page, './');
   const err = (f: string) => page.evaluate(async (f) => {

@@ -6,6 +6,7 @@
 import { core } from '../core';
 import { errorText } from '../errors';
 import { withParam } from '../params';
+import { PROTOCOLS } from '../protocols';
 import {
   DEFAULT_PARAMS,
   GRID_FORMAT,
@@ -33,6 +34,9 @@ export interface Plan {
   sizes: number[];
   /** The sweep's settings in the command line's order. */
   settings: Setting[];
+  /** The protocols each table unit flies, in order (table 5.1: `none` first), as the core's
+   * `Plan::with_protocols` orders them. */
+  protocols: string[];
 }
 
 /** The seed the command line uses by default (ArduSim's). */
@@ -42,8 +46,8 @@ const AXES = ['fr_dist', 'alpha', 'dir_factor', 'dir_ratio'] as const;
 type AxisName = (typeof AXES)[number];
 
 const KEYS: Record<Kind, string[]> = {
-  table: ['params', 'seed', 'seeds'],
-  random: ['params', 'seed', 'seeds', 'drones'],
+  table: ['params', 'seed', 'seeds', 'protocols'],
+  random: ['params', 'seed', 'seeds', 'drones', 'protocols'],
   sweep: ['params', 'seed', 'seeds', 'grid'],
 };
 
@@ -149,6 +153,17 @@ export function makePlan(kind: Kind, opts: unknown = {}): Plan {
       });
       sizes = o.drones as number[];
     }
+    let protocols = kind === 'table' ? ['ffp', 'dffp'] : ['dffp'];
+    if (o.protocols !== undefined) {
+      if (!Array.isArray(o.protocols) || o.protocols.length === 0) fail(`protocols: name at least one protocol (got ${JSON.stringify(o.protocols)})`);
+      protocols = o.protocols.map((p, k) => {
+        const name = typeof p === 'string' ? p.toLowerCase() : '';
+        if (!(PROTOCOLS as readonly string[]).includes(name)) fail(`protocols[${k}]: unknown protocol ${JSON.stringify(p)} (expected none, ffp, dffp, sdffp or orca)`);
+        return name;
+      });
+    }
+    // Table 5.1 flies `none` first and once: the others' baseline.
+    if (kind === 'table') protocols = ['none', ...protocols.filter((p) => p !== 'none')];
     let settings: Setting[] = [];
     if (kind === 'sweep') {
       try {
@@ -164,6 +179,7 @@ export function makePlan(kind: Kind, opts: unknown = {}): Plan {
       seeded: o.seeds !== undefined,
       sizes,
       settings,
+      protocols,
     };
   } catch (e) {
     throw new Error(`${kind}: ${errorText(e)}`);

@@ -28,8 +28,6 @@ export interface Finished {
   workers: number;
 }
 
-const TABLE_PROTOCOLS = ['none', 'ffp', 'dffp'];
-
 /** Runs `jobs` on `pool`, at most one per worker at a time (so progress is even and a cancel
  * stops everything at once); results in job order. */
 async function runAll<T>(pool: Pool, jobs: (() => Promise<T>)[], done: (k: number) => void): Promise<T[]> {
@@ -87,7 +85,7 @@ export class Runner {
   }
 
   private async table(plan: Plan, progress: (p: Progress) => void): Promise<{ output: Output; csv: string }> {
-    const protocols = plan.kind === 'table' ? TABLE_PROTOCOLS : ['dffp'];
+    const protocols = plan.protocols;
     const requests: RunRequest[] = (plan.kind === 'table' ? CANONICAL : plan.sizes).map((s) =>
       typeof s === 'string' ? { scenario: s } : { scenario: 'random', drones: s },
     );
