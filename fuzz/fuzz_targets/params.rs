@@ -3,43 +3,12 @@
 //! with every state finite.
 #![no_main]
 
+use dffp::params::PATHS;
 use dffp::{Params, Protocol, World};
 use libfuzzer_sys::fuzz_target;
 
 #[path = "common.rs"]
 mod common;
-
-/// Every numeric parameter.
-const PATHS: [&str; 28] = [
-    "ffp.fr_dist",
-    "ffp.alpha",
-    "dffp.fr_dist",
-    "dffp.alpha",
-    "dffp.dir_factor",
-    "dffp.dir_ratio",
-    "dffp.floor_min",
-    "dffp.ceiling_max",
-    "dffp.limit_margin",
-    "dffp.altitude_band",
-    "control.max_speed",
-    "control.t_dist",
-    "control.repulsion_gain",
-    "control.waypoint_radius",
-    "control.period_s",
-    "drone.accel_h",
-    "drone.climb_rate",
-    "drone.descent_rate",
-    "drone.accel_z",
-    "drone.yaw_rate_deg_s",
-    "drone.physics_dt_s",
-    "comms.beacon_period_s",
-    "comms.timeout_s",
-    "comms.loss",
-    "comms.latency_s",
-    "comms.noise_sigma_m",
-    "metrics.collision_distance_m",
-    "metrics.stall_s",
-];
 
 fuzz_target!(|data: &[u8]| {
     let Ok(text) = std::str::from_utf8(data) else {
@@ -57,7 +26,7 @@ fuzz_target!(|data: &[u8]| {
                 assert!(common::close(a, b), "{path}: {a} {b}");
             }
             let ho = dffp::scenario::builtin("HO").expect("HO is built in");
-            for protocol in [Protocol::Ffp, Protocol::Dffp] {
+            for protocol in Protocol::ALL {
                 let mut w = World::new(&ho, protocol, &p, 3).expect("valid parameters fly");
                 w.advance(40);
                 let mut state = Vec::new();
