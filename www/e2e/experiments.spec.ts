@@ -72,6 +72,18 @@ test('the tables with any protocols and seeds equal the command line\'s', async 
   expect(r).toEqual(cli(['random', '--json', '--protocols', 'dffp,orca', '--drones', '8,12']));
   const e = await page.evaluate(() => window.dffp.table({ protocols: ['ffp', 'dfp'] }).then(() => '', (x: Error) => x.message));
   expect(e).toBe('table: protocols[1]: unknown protocol "dfp" (expected none, ffp, dffp, sdffp or orca)');
+  // In the view: tick SD-FFP, untick FFP; the table has a row per scenario and protocol, with the
+  // command line's minimum separation.
+  await page.getByRole('button', { name: 'Experiments' }).click();
+  await page.locator('#xp-protocol-sdffp').check();
+  await page.locator('#xp-protocol-ffp').uncheck();
+  await page.locator('#xp-run').click();
+  await expect(page.locator('#xp-status')).toContainText('15 missions in', { timeout: 60_000 });
+  const want = cli(['table', '--json', '--protocols', 'dffp,sdffp']) as RunReport[];
+  const rows = page.locator('#experiments tr[data-protocol="sdffp"]');
+  await expect(rows).toHaveCount(5);
+  const ho = want.find((r) => r.scenario === 'HO' && r.protocol === 'sdffp')!;
+  await expect(rows.nth(3)).toContainText(ho.min_separation_m!.toFixed(2));
 });
 
 test('bad options get the command line\'s one-line messages', async ({ page }) => {
@@ -84,7 +96,7 @@ test('bad options get the command line\'s one-line messages', async ({ page }) =
       return (e as Error).message;
     }
   }, f);
-  expect(await err('window.dffp.table({sedes: 3})')).toBe('table: unknown field `sedes`, expected one of `params`, `seed`, `seeds`');
+  expect(await err('window.dffp.table({sedes: 3})')).toBe('table: unknown field `sedes`, expected one of `params`, `seed`, `seeds`, `protocols`');
   expect(await err('window.dffp.table({seeds: 0})')).toBe('table: seeds: must be a whole number from 1 to 10000 (got 0)');
   expect(await err('window.dffp.random({drones: [10, 0]})')).toBe('random: drones[1]: must be from 1 to 10000 (got 0)');
   expect(await err('window.dffp.sweep({grid: {alpha: {from: 10, to: 30, step: 0}}})')).toBe('sweep: grid: alpha.step: must be greater than 0 (got 0)');

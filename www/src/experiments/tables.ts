@@ -173,6 +173,29 @@ export function table52(o: Output, cd: number, act: RowActions): HTMLElement {
   return el('div', { class: 'xp-result' }, el('table', { class: 'xp-table' }, el('thead', {}, el('tr', {}, ...cols.map((c) => el('th', {}, c)))), body), el('p', { class: 'xp-below' }, note));
 }
 
+/** Any protocols (`--protocols`): one row per run or cell, with the field's measures, and no
+ * thesis columns (the thesis flew FFP and D-FFP only). */
+export function protocolTable(o: Output, cd: number, act: RowActions): HTMLElement {
+  const fs = figures(o, cd);
+  const seeded = isSeeded(o);
+  const cols = ['scenario', 'protocol', 'overhead s', 'min sep m', ...(seeded ? ['worst m'] : []), 'LoS', 'conflicts', 'route eff', ''];
+  const body = el('tbody');
+  for (const f of fs) {
+    const r = f.run;
+    const n = r.drones.length;
+    const random = r.scenario.startsWith('random-');
+    const seed = Number(r.seed);
+    const field = (k: 'los_events' | 'conflicts' | 'route_efficiency', d: number) => (f.cell ? meanCi(f.cell.stats[k], d) : fmt(r[k] === null ? null : Number(r[k]), d));
+    const cells: HTMLElement[] = [el('th', { scope: 'row' }, random ? `random ${n}` : r.scenario), el('td', {}, f.protocol), valueCell(f, 'overhead_s', false), valueCell(f, 'min_separation_m', true)];
+    if (f.cell) cells.push(el('td', { class: 'num' }, fmt(f.cell.worst_min_separation_m)));
+    cells.push(el('td', { class: 'num' }, field('los_events', f.cell ? 1 : 0)), el('td', { class: 'num' }, field('conflicts', f.cell ? 1 : 0)), el('td', { class: 'num' }, field('route_efficiency', 3)));
+    cells.push(el('td', {}, openButton('open', `Open this run in the panes (seed ${seed})`, () => (random ? act.open('random', seed, n) : act.open(r.scenario, seed)))));
+    body.append(el('tr', { 'data-protocol': f.protocol }, ...cells));
+  }
+  const note = 'The field\'s measures (README, "The field\'s metrics"): LoS, losses of separation; conflicts, predicted 30 s ahead; route efficiency, planned over flown length.';
+  return el('div', { class: 'xp-result' }, el('table', { class: 'xp-table' }, el('thead', {}, el('tr', {}, ...cols.map((c) => el('th', {}, c)))), body), el('p', { class: 'xp-below' }, note));
+}
+
 export interface SweepActions {
   apply: (row: SweepRow) => void;
   openMission: (row: SweepRow, mission: string, seed: number) => void;

@@ -16,7 +16,8 @@ import { Heatmap } from './heatmap';
 import { applySetting } from './ops';
 import { AXES, DEFAULT_SEED, makePlan, type Kind, type Plan } from './options';
 import type { Finished, Runner } from './run';
-import { isSeeded, isSweep, SweepTable, table51, table52 } from './tables';
+import { SHORT } from '../protocols';
+import { isSeeded, isSweep, protocolTable, SweepTable, table51, table52 } from './tables';
 
 type Tab = 'table' | 'random' | 'sweep' | 'grid';
 
@@ -33,6 +34,11 @@ const TAB_HELP: Record<Tab, string> = {
   sweep: 'Table 4.1: 81 D-FFP settings, each flown on CR90, SD45, OD45 and HO; ranked safe first, then by total overhead.',
   grid: 'Your own grid of D-FFP settings: a range (from, to, step) per parameter, flown on the sweep\'s four missions.',
 };
+
+/** Whether a table plan flies the thesis's protocols (then it is shown beside its figures). */
+function thesisProtocols(plan: Plan): boolean {
+  return plan.protocols.join() === (plan.kind === 'table' ? 'none,ffp,dffp' : 'dffp');
+}
 
 /** Builds a number input. */
 function numberInput(id: string, value: string, size = 6): HTMLInputElement {
@@ -56,6 +62,9 @@ export class ExperimentsView {
   private readonly seedsIn = numberInput('xp-seeds', '1', 5);
   private readonly dronesIn = numberInput('xp-drones', TABLE_5_2_SIZES.join(', '), 14);
   private readonly gridIns = new Map<string, HTMLInputElement>();
+  /** The protocols the tables fly besides `none`: FFP and D-FFP (table 5.1) or D-FFP (5.2) as
+   * the thesis did, or any others (SD-FFP, ORCA), as `--protocols` on the command line. */
+  private readonly protocolIns = new Map<string, HTMLInputElement>();
   private readonly exportCsv = el('button', { id: 'xp-csv', type: 'button', disabled: '', 'data-nofuzz': '' }, 'Runs CSV');
   private readonly exportJson = el('button', { id: 'xp-json', type: 'button', disabled: '', 'data-nofuzz': '' }, 'Results JSON');
 
@@ -85,12 +94,20 @@ export class ExperimentsView {
       }
       grid.append(row);
     }
+    const protocols = el('fieldset', { class: 'xp-protocols', 'data-for': 'tables' }, el('legend', {}, 'Protocols'));
+    for (const p of ['ffp', 'dffp', 'sdffp', 'orca']) {
+      const box = el('input', { type: 'checkbox', id: `xp-protocol-${p}` }) as HTMLInputElement;
+      box.checked = p === 'ffp' || p === 'dffp';
+      this.protocolIns.set(p, box);
+      protocols.append(el('label', {}, box, ` ${SHORT[p as keyof typeof SHORT]}`));
+    }
     const form = el(
       'div',
       { class: 'xp-form' },
       el('label', {}, 'Seed ', this.seedIn),
       el('label', { title: 'Each cell is flown with this many seeds (seed, seed + 1, ...): mean, spread, 95 % interval, worst case. 1 is the thesis\'s single run.' }, 'Seeds per cell ', this.seedsIn),
       el('label', { 'data-for': 'random' }, 'Drones ', this.dronesIn),
+      protocols,
       grid,
       this.runButton,
       this.cancelButton,
@@ -150,6 +167,12 @@ export class ExperimentsView {
     const opts: Record<string, unknown> = { params: this.app.params, seed: num(this.seedIn, 'seed') };
     const seeds = num(this.seedsIn, 'seeds');
     if (seeds !== 1) opts.seeds = seeds;
+    if (kind !== 'sweep') {
+      const picked = [...this.protocolIns].filter(([, b]) => b.checked).map(([p]) => p);
+      const thesis = kind === 'table' ? ['ffp', 'dffp'] : ['dffp'];
+      // The thesis's own set stays the plain request (the same object as without the boxes).
+      if (picked.join() !== thesis.join()) opts.protocols = picked;
+    }
     if (kind === 'random') {
       opts.drones = this.dronesIn.value
         .split(/[\s,]+/)
@@ -254,6 +277,8 @@ export class ExperimentsView {
       const table = new SweepTable(o, [...SWEEP_MISSIONS], cd, { apply, openMission });
       const heat = new Heatmap(o, apply);
       this.results.replaceChildren(summary, el('h3', {}, 'Heatmap'), heat.root, el('h3', {}, 'Every setting'), table.root);
+    } else if (!thesisProtocols(f.plan)) {
+      this.results.replaceChildren(protocolTable(o, cd, { open }));
     } else if (f.plan.kind === 'table') {
       this.results.replaceChildren(table51(o, cd, { open }));
     } else {
