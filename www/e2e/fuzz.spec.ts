@@ -4,10 +4,14 @@ import type { RunReport } from '../src/types';
 
 // PhET-style fuzzing: a minute of seeded random input (many events per frame), then the page
 // must be whole: no error anywhere, no NaN on it, a clock that runs, and the CLI's numbers.
+// DFFP_FUZZ_S=600 for a longer run (the issue's ten minutes), DFFP_FUZZ_SEED for another seed.
+const FUZZ_S = Number(process.env.DFFP_FUZZ_S ?? 60);
+const FUZZ_SEED = Number(process.env.DFFP_FUZZ_SEED ?? 7);
+
 test('a minute of fuzzing leaves a live page with the CLI numbers', async ({ page }) => {
-  test.setTimeout(180_000);
-  const problems = await open(page, './?fuzz=7');
-  await page.waitForTimeout(60_000);
+  test.setTimeout((FUZZ_S + 120) * 1000);
+  const problems = await open(page, `./?fuzz=${FUZZ_SEED}`);
+  await page.waitForTimeout(FUZZ_S * 1000);
   const stats = await page.evaluate(() => {
     window.dffp.fuzz.stop();
     return window.dffp.fuzz.stats();
@@ -15,7 +19,8 @@ test('a minute of fuzzing leaves a live page with the CLI numbers', async ({ pag
   // The fuzzer acts every frame, so its count follows the frame rate: about 1,900 on a loaded
   // 2-core machine, 3,000 and more on a quiet one. 1,000 (the issue's random run in 90 s) says
   // it really drove the page.
-  expect(stats!.actions).toBeGreaterThan(1000);
+  expect(stats!.actions).toBeGreaterThan(1000 * (FUZZ_S / 60));
+  console.log(`fuzz seed ${FUZZ_SEED}, ${FUZZ_S} s: ${JSON.stringify(stats)}`);
   expect(problems).toEqual([]);
   // What a reader sees (innerText), not hidden templates: a NaN there is a NaN shown. The error
   // banner is left out: it quotes what the fuzzer typed ("got \"NaN\"").
