@@ -122,7 +122,7 @@ impl Channel {
             *last = Some(b);
         }
         // Kept one control period past the timeout, for the step inspector's rebuild.
-        let keep = self.timeout_ticks + self.replay_ticks;
+        let keep = self.timeout_ticks.saturating_add(self.replay_ticks);
         drop_used(h, tick, self.latency_ticks, keep);
         Some(pos)
     }

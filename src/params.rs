@@ -303,7 +303,10 @@ impl Params {
             MAX_PERIOD_S,
         )?;
         positive("comms.beacon_period_s", k.beacon_period_s)?;
+        // At most a day: a beacon older than any run is never forgotten anyway, and the bound
+        // keeps the timeout in physics steps far from u64's end (found by fuzzing).
         positive("comms.timeout_s", k.timeout_s)?;
+        in_range("comms.timeout_s", k.timeout_s, 0.0, 86_400.0)?;
         in_range("comms.loss", k.loss, 0.0, 1.0)?;
         in_range("comms.latency_s", k.latency_s, 0.0, 60.0)?;
         in_range("comms.noise_sigma_m", k.noise_sigma_m, 0.0, 1000.0)?;
@@ -635,6 +638,13 @@ mod tests {
         assert!(
             e.message()
                 .starts_with("control.period_s: must be a whole multiple"),
+            "{e}"
+        );
+        // Found by fuzzing: a timeout of 5e84 s overflowed its count of physics steps.
+        let e = Params::from_json(r#"{"comms": {"timeout_s": 5e84}}"#).unwrap_err();
+        assert!(
+            e.message()
+                .starts_with("comms.timeout_s: must be between 0 and 86400 (got 5"),
             "{e}"
         );
     }
