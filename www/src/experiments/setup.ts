@@ -5,7 +5,7 @@
 import './experiments.css';
 import type { App } from '../app';
 import type { Clock } from '../clock';
-import { byId, el } from '../dom';
+import { el } from '../dom';
 import { errorText, showError } from '../errors';
 import { experimentsApi } from './api';
 import { Editor } from './editor';
@@ -58,7 +58,8 @@ export function setupData(app: App, clock: Clock) {
     } else requestAnimationFrame(() => app.resize(false));
   };
   const xpView = new ExperimentsView(app, runner, show);
-  byId('lower').after(xpView.root);
+  // A sibling of the lab's <main>: the Experiments view hides every other child of <body>.
+  (document.getElementById('view-lab') ?? document.body.lastElementChild)?.after(xpView.root);
   xpButton.addEventListener('click', () => show(document.body.dataset.view === 'experiments' ? 'lab' : 'experiments'));
 
   const editor = new Editor(app, editButton);
