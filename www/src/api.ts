@@ -101,6 +101,8 @@ export function makeApi(app: App, clock: Clock, teach: Teaching, fuzzer: () => F
       screenPosition: (pane: number, i: number) => app.screenPosition(pane, i),
       worldToClient: (pane: number, x: number, y: number) => app.worldToClient(pane, x, y),
       frames: () => app.frames,
+      /** The clock's running totals: frames, simulation ms and drawing ms (see perf.ts). */
+      perf: () => ({ ...app.perf }),
       firstFrameAt: () => app.firstFrameAt,
       chartPoints: () => app.chart.points,
       trailPoints: () => app.lab.panes.reduce((n, p) => n + p.trails.reduce((m, t) => m + t.length, 0), 0),

@@ -13,6 +13,7 @@ import { View } from './view';
 import { SideView } from './sideview';
 import type { RandomArea } from './types';
 import { Pool, Cancelled } from './workers';
+import { PerfCounters } from './perf';
 import { SeparationChart } from './charts';
 import { Sliders, scenarioButtons } from './controls';
 import { renderMetrics } from './metrics';
@@ -75,6 +76,8 @@ export class App {
   private cache: { key: string; value: (Inspection | null)[] } = { key: '', value: [] };
   firstFrameAt: number | null = null;
   frames = 0;
+  /** Step and drawing times, for the perf read-out and the bench. */
+  readonly perf = new PerfCounters();
   /** Drawn over each pane after it (the scenario editor's waypoints). */
   readonly overlays: ((ctx: CanvasRenderingContext2D, pane: number, view: View) => void)[] = [];
 

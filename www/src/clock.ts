@@ -122,11 +122,16 @@ export class Clock {
         this.acc += dt * this.speed;
         const n = Math.floor(this.acc / lab.dt);
         this.acc -= n * lab.dt;
+        const t0 = performance.now();
         if (n > 0) lab.step(n);
+        app.perf.stepMs += performance.now() - t0;
       } else this.acc = 0;
       if (this.running && lab.done && !lab.held) this.setRunning(false);
+      const t1 = performance.now();
       app.updateMetrics(false);
       app.draw();
+      app.perf.drawMs += performance.now() - t1;
+      app.perf.frames++;
     } catch (e) {
       crash(e);
       return;

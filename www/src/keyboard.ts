@@ -38,6 +38,7 @@ export const SHORTCUTS: Shortcut[] = [
   { keys: 'f', does: 'fit the view to the scenario' },
   { keys: '[ / ]', does: 'zoom out / in (also the mouse wheel or a pinch)' },
   { keys: 'Shift + arrows', does: 'pan (also a drag on empty ground)' },
+  { keys: 'p', does: 'show or hide the page speed (frame, step and drawing time)' },
   { keys: '?', does: 'this help' },
   { keys: 'Tab', does: 'to a drone in a pane (or a number key 1 – 9 while a pane has the focus)' },
   { keys: 'arrows', does: 'on a drone: move it, in both panes (Shift: 1 m steps)' },
@@ -54,16 +55,18 @@ export class Keyboard {
   private readonly clock: Clock;
   private readonly inspector: Inspector;
   private readonly help: () => void;
+  private readonly perf: () => void;
   private readonly groups: HTMLElement[];
   private keys: HTMLButtonElement[][] = [];
   /** The arrow keys down now, while a drone is held by the keyboard. */
   private down = new Set<string>();
 
-  constructor(app: App, clock: Clock, inspector: Inspector, help: () => void) {
+  constructor(app: App, clock: Clock, inspector: Inspector, help: () => void, perf: () => void) {
     this.app = app;
     this.clock = clock;
     this.inspector = inspector;
     this.help = help;
+    this.perf = perf;
     this.groups = Array.from(document.querySelectorAll<HTMLElement>('.pane .drone-keys'));
     document.addEventListener('keydown', (e) => this.keydown(e));
     document.addEventListener('keyup', (e) => this.keyup(e));
@@ -228,6 +231,9 @@ export class Keyboard {
         v.zoomAt(key === ']' ? KEY_ZOOM : 1 / KEY_ZOOM, v.width / 2, v.height / 2);
         app.userView = true;
         app.syncViews(Math.max(0, pane));
+        break;
+      case 'p':
+        this.perf();
         break;
       case '?':
         this.help();

@@ -14,6 +14,7 @@ import { LawPlots } from './lawplots';
 import { wireProjector } from './projector';
 import { wireScrub } from './scrub';
 import { wireViews } from './views';
+import { wirePerf } from './perf';
 import { setupData, type DataSetup } from './experiments/setup';
 import { Clock } from './clock';
 import { loadCore } from './core';
@@ -52,7 +53,8 @@ async function main(): Promise<void> {
     help: new Help(app),
     announcer: new Announcer(app),
   };
-  new Keyboard(app, clock, teach.inspector, () => teach.help.open());
+  const perf = wirePerf(app);
+  new Keyboard(app, clock, teach.inspector, () => teach.help.open(), () => perf.toggle());
   const data = setupData(app, clock);
   if (!(await data.start(location.search))) applyUrl(app, clock, location.search);
   let fuzzer: Fuzzer | null = null;

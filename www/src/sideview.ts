@@ -8,8 +8,8 @@
 // dragged up and down where it is drawn. The selected D-FFP drone's virtual floor and ceiling
 // are drawn now (a band round it) and as they were along its track (dashed).
 
-import { COLOURS, Labels, OI, type DrawOptions } from './render';
-import type { Pane } from './sim';
+import { addTrail, batched, colourOf, COLOURS, Labels, OI, Spots, trailCap, type DrawOptions } from './render';
+import type { Pane, Trail } from './sim';
 import { STATE, STATUS, type Params, type Scenario } from './types';
 
 /** Drones further than this from the plane, m, are drawn faint: they are not on this track. */
@@ -17,6 +17,8 @@ const OFF_PLANE_M = 120;
 /** The band of the current virtual limits reaches this far along the track each side, m. */
 const BAND_HALF_M = 80;
 const MARGIN = { left: 40, right: 10, top: 22, bottom: 18 };
+/** The drones' places in the side view (CSS px) and which way they point (±1), reused. */
+const sideSpots = new Spots();
 
 interface Axis {
   ox: number;
@@ -51,6 +53,11 @@ export class SideView {
   project(x: number, y: number): { s: number; c: number } {
     const a = this.axis, dx = x - a.ox, dy = y - a.oy;
     return { s: dx * a.ux + dy * a.uy, c: dx * a.uy - dy * a.ux };
+  }
+
+  /** Along-track distance of a world point, m (project's `s`, with nothing made per call). */
+  private along(x: number, y: number): number {
+    return (x - this.axis.ox) * this.axis.ux + (y - this.axis.oy) * this.axis.uy;
   }
 
   /** The world point at along-track `s` and cross-track `c`, m. */
@@ -160,28 +167,33 @@ export class SideView {
     ctx.clip();
     const faint = (i: number) => {
       const o = i * STATE.STRIDE;
-      return Math.abs(this.project(st[o + STATE.X]!, st[o + STATE.X + 1]!).c) > OFF_PLANE_M;
+      const a = this.axis, dx = st[o + STATE.X]! - a.ox, dy = st[o + STATE.X + 1]! - a.oy;
+      return Math.abs(dx * a.uy - dy * a.ux) > OFF_PLANE_M;
     };
-    // Altitude traces up to now.
+    // Altitude traces up to now, by colour, near the plane (solid) and far from it (faint).
+    const nearFar = (i: number) => 2 * colourOf(i) + (faint(i) ? 1 : 0);
     if (opt.trails) {
       const now = pane.tick;
-      for (let i = 0; i < pane.n; i++) {
-        const t = pane.trails[i]!;
-        const upTo = t.countUpTo(now);
-        if (upTo < 2) continue;
-        ctx.globalAlpha = faint(i) ? 0.3 : 1;
-        ctx.strokeStyle = COLOURS[i % COLOURS.length]!;
-        ctx.lineWidth = 1.5 * lw;
-        ctx.beginPath();
-        for (let k = 0; k < upTo; k++) {
-          const j = t.at(k);
-          const p = this.toScreen(t.xs[j]!, t.ys[j]!, t.zs[j]!);
-          if (k === 0) ctx.moveTo(p.x, p.y);
-          else ctx.lineTo(p.x, p.y);
-        }
-        ctx.stroke();
-        ctx.globalAlpha = 1;
-      }
+      const cap = trailCap(pane.n);
+      let t: Trail = pane.trails[0]!;
+      const sx = (j: number) => this.px(this.along(t.xs[j]!, t.ys[j]!)), sy = (j: number) => this.py(t.zs[j]!);
+      ctx.lineWidth = 1.5 * lw;
+      batched(
+        ctx,
+        pane.n,
+        2 * COLOURS.length,
+        nearFar,
+        (i) => {
+          t = pane.trails[i]!;
+          addTrail(ctx, t, now, cap, sx, sy, null, 0);
+        },
+        (first) => {
+          ctx.globalAlpha = faint(first) ? 0.3 : 1;
+          ctx.strokeStyle = COLOURS[colourOf(first)]!;
+          ctx.stroke();
+          ctx.globalAlpha = 1;
+        },
+      );
     }
     // The reference drone's virtual limits (D-FFP only): as they were, dashed, and now, a band.
     const o = ref * STATE.STRIDE;
@@ -237,45 +249,80 @@ export class SideView {
       if (ceiling <= this.zTop) tag(`ceiling ${ceiling.toFixed(1)} m`, yc);
       tag(`floor ${floor.toFixed(1)} m`, yf);
     }
-    // The drones, pointing along or against the track.
+    // The drones, pointing along or against the track: their 10 m spheres (stretched by the
+    // vertical exaggeration), clear or violated, near the plane or faint; then the icons.
     const safety = params.metrics.collision_distance_m;
-    const labels = new Labels();
+    const live = (i: number) => st[i * STATE.STRIDE + STATE.STATUS] !== STATUS.Landed;
+    const violating = (i: number) => st[i * STATE.STRIDE + STATE.VIOLATING] === 1;
+    const avoids = (i: number) => st[i * STATE.STRIDE + STATE.AVOIDS] === 1;
+    const spots = sideSpots;
+    spots.size(pane.n);
     for (let i = 0; i < pane.n; i++) {
       const q = i * STATE.STRIDE;
-      if (st[q + STATE.STATUS] === STATUS.Landed) continue;
-      const p = this.toScreen(st[q + STATE.X]!, st[q + STATE.X + 1]!, st[q + STATE.X + 2]!);
-      const colour = COLOURS[i % COLOURS.length]!;
+      spots.xs[i] = this.px(this.along(st[q + STATE.X]!, st[q + STATE.X + 1]!));
+      spots.ys[i] = this.py(st[q + STATE.X + 2]!);
       const h = st[q + STATE.HEADING]!;
-      const dir = Math.sin(h) * this.axis.ux + Math.cos(h) * this.axis.uy >= 0 ? 1 : -1;
-      ctx.globalAlpha = faint(i) ? 0.35 : 1;
-      // The 10 m sphere, stretched by the vertical exaggeration.
-      ctx.strokeStyle = st[q + STATE.VIOLATING] === 1 ? OI.vermillion : 'rgba(0,0,0,0.3)';
-      ctx.lineWidth = (st[q + STATE.VIOLATING] === 1 ? 2.5 : 1) * lw;
-      ctx.beginPath();
-      ctx.ellipse(p.x, p.y, Math.max(2, safety * hScale), Math.max(2, safety * vScale), 0, 0, 2 * Math.PI);
-      ctx.stroke();
-      const size = 7 * lw;
-      ctx.beginPath();
-      ctx.moveTo(p.x + dir * size * 1.3, p.y);
-      ctx.lineTo(p.x - dir * size * 0.8, p.y - size * 0.7);
-      ctx.lineTo(p.x - dir * size * 0.8, p.y + size * 0.7);
-      ctx.closePath();
-      ctx.fillStyle = st[q + STATE.AVOIDS] === 1 ? colour : '#fff';
-      ctx.strokeStyle = st[q + STATE.AVOIDS] === 1 ? '#fff' : colour;
-      ctx.lineWidth = 1.5 * lw;
-      ctx.fill();
-      ctx.stroke();
-      if (i === ref) {
-        ctx.strokeStyle = '#000';
-        ctx.lineWidth = 1.5 * lw;
-        ctx.beginPath();
-        ctx.arc(p.x, p.y, 11 * lw, 0, 2 * Math.PI);
+      spots.hs[i] = Math.sin(h) * this.axis.ux + Math.cos(h) * this.axis.uy >= 0 ? 1 : -1;
+    }
+    const { xs, ys, hs } = spots;
+    const rx = Math.max(2, safety * hScale), ry = Math.max(2, safety * vScale);
+    batched(
+      ctx,
+      pane.n,
+      4,
+      (i) => (!live(i) ? -1 : (violating(i) ? 2 : 0) + (faint(i) ? 1 : 0)),
+      (i) => {
+        ctx.moveTo(xs[i]! + rx, ys[i]!);
+        ctx.ellipse(xs[i]!, ys[i]!, rx, ry, 0, 0, 2 * Math.PI);
+      },
+      (first) => {
+        ctx.globalAlpha = faint(first) ? 0.35 : 1;
+        ctx.strokeStyle = violating(first) ? OI.vermillion : 'rgba(0,0,0,0.3)';
+        ctx.lineWidth = (violating(first) ? 2.5 : 1) * lw;
         ctx.stroke();
-      }
-      if (pane.n <= 12) {
-        ctx.fillStyle = '#333';
-        ctx.font = `${Math.round(10 * lw)}px system-ui, sans-serif`;
-        labels.place(ctx, scenario.drones[i]!.id, p.x + 9, p.y - 8, width - MARGIN.right);
+      },
+    );
+    const size = 7 * lw;
+    batched(
+      ctx,
+      pane.n,
+      4 * COLOURS.length,
+      (i) => (!live(i) ? -1 : 2 * nearFar(i) + (avoids(i) ? 1 : 0)),
+      (i) => {
+        const x = xs[i]!, y = ys[i]!, dir = hs[i]!;
+        ctx.moveTo(x + dir * size * 1.3, y);
+        ctx.lineTo(x - dir * size * 0.8, y - size * 0.7);
+        ctx.lineTo(x - dir * size * 0.8, y + size * 0.7);
+        ctx.closePath();
+      },
+      (first) => {
+        const colour = COLOURS[colourOf(first)]!;
+        ctx.globalAlpha = faint(first) ? 0.35 : 1;
+        ctx.fillStyle = avoids(first) ? colour : '#fff';
+        ctx.strokeStyle = avoids(first) ? '#fff' : colour;
+        ctx.lineWidth = 1.5 * lw;
+        ctx.fill();
+        ctx.stroke();
+      },
+    );
+    ctx.globalAlpha = 1;
+    if (ref < pane.n && live(ref)) {
+      ctx.globalAlpha = faint(ref) ? 0.35 : 1;
+      ctx.strokeStyle = '#000';
+      ctx.lineWidth = 1.5 * lw;
+      ctx.beginPath();
+      ctx.arc(xs[ref]!, ys[ref]!, 11 * lw, 0, 2 * Math.PI);
+      ctx.stroke();
+      ctx.globalAlpha = 1;
+    }
+    if (pane.n <= 12) {
+      const labels = new Labels();
+      ctx.fillStyle = '#333';
+      ctx.font = `${Math.round(10 * lw)}px system-ui, sans-serif`;
+      for (let i = 0; i < pane.n; i++) {
+        if (!live(i)) continue;
+        ctx.globalAlpha = faint(i) ? 0.35 : 1;
+        labels.place(ctx, scenario.drones[i]!.id, xs[i]! + 9, ys[i]! - 8, width - MARGIN.right);
       }
       ctx.globalAlpha = 1;
     }
