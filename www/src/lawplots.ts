@@ -182,7 +182,9 @@ export class LawPlots {
   private refresh(force: boolean): void {
     const app = this.app;
     const pane = app.inspectPane;
-    const key = `${app.paramsVersion}:${app.generation}:${app.lab.tick}:${app.selected}:${pane}`;
+    // The curves hang on the parameters only, the dots on the selected drone's step: with no
+    // drone selected the plots stay as they are while the clock runs (no redraw every frame).
+    const key = `${app.paramsVersion}:${app.generation}:${app.selected === null ? '' : app.lab.tick}:${app.selected}:${pane}`;
     if (!force && key === this.key) return;
     this.key = key;
     if (force) {

@@ -193,7 +193,7 @@ export function batched(
 
 /** The iso-lines are drawn with points at most about this far apart on the screen, CSS px: a
  * lobe a few pixels across needs a dozen points, not 240 (most of a lobe's cost is its points). */
-const ISO_STEP_PX = 3;
+const ISO_STEP_PX = 5;
 
 /** The iso-lines as paths in the drone frame (m, x right, y forward), made once per set of
  * parameters and per level of detail (every 1st, 2nd, 4th … point), placed round each drone
@@ -262,9 +262,9 @@ export function drawFields(
 ): void {
   const { xs, ys, hs, n } = spots;
   const paths = field ? pathsOf(field, pxPerM) : [];
-  const lobe = (into: Path2D, i: number, p: Path2D) => {
-    const m = placeAt;
-    if (!m) return;
+  /** The matrix from drone i's frame (m) to the screen (px). */
+  const place = (i: number): DOMMatrix => {
+    const m = placeAt!;
     const s = Math.sin(hs[i]!) * pxPerM, c = Math.cos(hs[i]!) * pxPerM;
     // Drone frame (right, forward) to world (east, north), then to the screen (y down).
     m.a = c;
@@ -273,7 +273,7 @@ export function drawFields(
     m.d = -c;
     m.e = xs[i]!;
     m.f = ys[i]!;
-    into.addPath(p, m);
+    return m;
   };
   const each = n <= PER_DRONE_MAX;
   // One drone at a time (disc, ring, lobe), or each kind for all of them at once.
@@ -305,9 +305,14 @@ export function drawFields(
     ctx.stroke();
     ctx.setLineDash([]);
     if (!field) continue;
+    // The lobes, each level in one path (a fill one drone at a time would cost Skia less, but
+    // a thousand setTransform calls cost the page more).
     field.levels.forEach((level, k) => {
+      // In a crowd only the filled level is drawn: four nested lines round a thousand lobes a
+      // few pixels wide are noise, and each costs as much as the fill.
+      if (!each && level !== LOBE_FILL_LEVEL) return;
       const all = new Path2D();
-      for (let i = from; i < to; i++) if (use(i)) lobe(all, i, paths[k]!);
+      for (let i = from; i < to; i++) if (use(i) && placeAt) all.addPath(paths[k]!, place(i));
       if (level === LOBE_FILL_LEVEL) {
         ctx.fillStyle = LOBE_FILL;
         ctx.fill(all);

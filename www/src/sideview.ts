@@ -174,7 +174,8 @@ export class SideView {
     const nearFar = (i: number) => 2 * colourOf(i) + (faint(i) ? 1 : 0);
     if (opt.trails) {
       const now = pane.tick;
-      const cap = trailCap(pane.n);
+      // Half the plan's points: the side view is a strip a hundred pixels high.
+      const cap = Math.max(2, Math.floor(trailCap(pane.n) / 2));
       let t: Trail = pane.trails[0]!;
       const sx = (j: number) => this.px(this.along(t.xs[j]!, t.ys[j]!)), sy = (j: number) => this.py(t.zs[j]!);
       ctx.lineWidth = 1.5 * lw;
@@ -282,29 +283,24 @@ export class SideView {
         ctx.stroke();
       },
     );
+    // The icons one by one (as in the plan: faster so for Skia than one path of many parts).
     const size = 7 * lw;
-    batched(
-      ctx,
-      pane.n,
-      4 * COLOURS.length,
-      (i) => (!live(i) ? -1 : 2 * nearFar(i) + (avoids(i) ? 1 : 0)),
-      (i) => {
-        const x = xs[i]!, y = ys[i]!, dir = hs[i]!;
-        ctx.moveTo(x + dir * size * 1.3, y);
-        ctx.lineTo(x - dir * size * 0.8, y - size * 0.7);
-        ctx.lineTo(x - dir * size * 0.8, y + size * 0.7);
-        ctx.closePath();
-      },
-      (first) => {
-        const colour = COLOURS[colourOf(first)]!;
-        ctx.globalAlpha = faint(first) ? 0.35 : 1;
-        ctx.fillStyle = avoids(first) ? colour : '#fff';
-        ctx.strokeStyle = avoids(first) ? '#fff' : colour;
-        ctx.lineWidth = 1.5 * lw;
-        ctx.fill();
-        ctx.stroke();
-      },
-    );
+    ctx.lineWidth = 1.5 * lw;
+    for (let i = 0; i < pane.n; i++) {
+      if (!live(i)) continue;
+      const x = xs[i]!, y = ys[i]!, dir = hs[i]!;
+      const colour = COLOURS[colourOf(i)]!;
+      ctx.globalAlpha = faint(i) ? 0.35 : 1;
+      ctx.beginPath();
+      ctx.moveTo(x + dir * size * 1.3, y);
+      ctx.lineTo(x - dir * size * 0.8, y - size * 0.7);
+      ctx.lineTo(x - dir * size * 0.8, y + size * 0.7);
+      ctx.closePath();
+      ctx.fillStyle = avoids(i) ? colour : '#fff';
+      ctx.strokeStyle = avoids(i) ? '#fff' : colour;
+      ctx.fill();
+      ctx.stroke();
+    }
     ctx.globalAlpha = 1;
     if (ref < pane.n && live(ref)) {
       ctx.globalAlpha = faint(ref) ? 0.35 : 1;
