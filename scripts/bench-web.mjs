@@ -55,6 +55,7 @@ for (const n of NS) {
         const df = Math.max(1, perf1.frames - perf0.frames);
         out.step_ms = (perf1.stepMs - perf0.stepMs) / df;
         out.draw_ms = (perf1.drawMs - perf0.drawMs) / df;
+        out.metrics_ms = (perf1.metricsMs - perf0.metricsMs) / df;
       }
       lab.pause();
       return out;

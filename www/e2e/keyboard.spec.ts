@@ -58,12 +58,17 @@ test('every shortcut', async ({ page }) => {
   expect(panned[1]!.cx).toBe(panned[0]!.cx);
   await page.keyboard.press('f');
   expect(await lab.view()).toEqual(fitted);
+  // p: the page-speed read-out, and again to hide it.
+  await page.keyboard.press('p');
+  await expect(page.locator('#perf-readout')).toBeVisible();
+  await page.keyboard.press('p');
+  await expect(page.locator('#perf-readout')).toBeHidden();
   // ?: the help dialog, with every shortcut; Escape closes it.
   await page.keyboard.press('?');
   const help = page.getByRole('dialog', { name: 'How to read the lab' });
   await expect(help).toBeVisible();
   await expect(help.locator('#shortcuts')).toContainText('play / pause');
-  await expect(help.locator('#shortcuts tr')).toHaveCount(15);
+  await expect(help.locator('#shortcuts tr')).toHaveCount(16);
   await page.keyboard.press('Escape');
   await expect(help).toBeHidden();
   // Escape again: stop inspecting.

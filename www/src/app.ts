@@ -405,10 +405,12 @@ export class App {
     const now = performance.now();
     if (!force && now - this.lastMetrics < 200) return;
     this.lastMetrics = now;
+    const t0 = performance.now();
     this.lab.updateReports();
     this.chart.sample(this.lab);
     this.chart.update(this.lab.time);
     renderMetrics(this.lab, getParam(this.params, 'metrics.collision_distance_m'), getParam(this.params, 'metrics.stall_s'));
+    this.perf.metricsMs += performance.now() - t0;
   }
 
   /** Index of the live drone nearest to a canvas point within `radius` px, or -1. */

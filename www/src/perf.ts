@@ -16,6 +16,8 @@ export class PerfCounters {
   stepMs = 0;
   /** Drawing (panes, side views, chart, metrics, inspector, plots), ms in all. */
   drawMs = 0;
+  /** Of which the figures (reports, metrics text, chart; a few times a second), ms in all. */
+  metricsMs = 0;
 }
 
 /** Shows the counters' averages over the last interval while the "perf" box is ticked. */

@@ -236,7 +236,10 @@ export class Lab {
 
   /** The furthest physics step recorded: the time slider's end. */
   get horizon(): number {
-    return Math.max(...this.panes.map((p) => p.sim.horizon()));
+    // A loop, not Math.max over a mapped array: it is read at every physics step.
+    let h = 0;
+    for (const p of this.panes) h = Math.max(h, p.sim.horizon());
+    return h;
   }
 
   get done(): boolean {
