@@ -93,6 +93,9 @@ export class App {
     this.sliders = new Sliders(SLIDERS, (path, v) => this.applyParams(withParam(this.params, path, v)));
     this.sliders.show(this.params);
     byId('defaults').addEventListener('click', () => this.applyParams(structuredClone(this.defaults)));
+    // Opaque canvases (every frame paints the whole ground): the compositor need not blend them
+    // with the page, which in software rendering is a good part of a frame.
+    for (const c of [...this.canvases, ...this.sideCanvases]) c.getContext('2d', { alpha: false });
     for (const c of [...this.canvases, ...this.sideCanvases]) new ResizeObserver(() => this.resize(false)).observe(c);
     this.computeField();
   }

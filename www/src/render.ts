@@ -560,7 +560,7 @@ function drawBackground(ctx: CanvasRenderingContext2D, scenario: Scenario, view:
     bg = { key: '', scenario: null, canvas: document.createElement('canvas') };
     backgrounds.set(ctx, bg);
   }
-  const b = bg?.canvas.getContext('2d');
+  const b = bg?.canvas.getContext('2d', { alpha: false });
   if (!bg || !b) {
     paintBackground(ctx, scenario, view, opt, lw);
     return;
