@@ -29,11 +29,14 @@ export function wirePerf(app: App): { toggle(): void } {
   const show = () => {
     const c = app.perf, t = performance.now();
     const frames = c.frames - last.frames;
-    const per = (v: number) => (frames > 0 ? v / frames : 0);
+    // No frame since the last refresh (a frame longer than READOUT_MS): wait for one, so every
+    // figure shown is measured over whole frames.
+    if (frames === 0) return;
+    const per = (v: number) => v / frames;
     const fps = (frames * 1000) / Math.max(1, t - last.t);
     const values = {
       fps: fps.toFixed(1),
-      frame: frames > 0 ? ((t - last.t) / frames).toFixed(1) : '—',
+      frame: ((t - last.t) / frames).toFixed(1),
       step: per(c.stepMs - last.stepMs).toFixed(2),
       draw: per(c.drawMs - last.drawMs).toFixed(2),
       drones: String(app.lab.n),

@@ -441,15 +441,23 @@ function drawGrid(ctx: CanvasRenderingContext2D, view: View): void {
 /** The colour index of drone i (drones i, i + 10, i + 20 … share a colour). */
 export const colourOf = (i: number) => i % COLOURS.length;
 
+/** `batched` by drone colour, each group stroked in its colour after `style()`. */
+function strokeByColour(ctx: CanvasRenderingContext2D, n: number, add: (i: number) => void, style: () => void = () => {}): void {
+  batched(ctx, n, COLOURS.length, colourOf, add, (first) => {
+    ctx.strokeStyle = COLOURS[colourOf(first)]!;
+    style();
+    ctx.stroke();
+  });
+}
+
 function drawRoutes(ctx: CanvasRenderingContext2D, scenario: Scenario, view: View, lw: number): void {
   const drones = scenario.drones;
   ctx.globalAlpha = 0.45;
   ctx.lineWidth = 1.2 * lw;
-  batched(
+  // The routes, dashed, and their waypoints, circles.
+  strokeByColour(
     ctx,
     drones.length,
-    COLOURS.length,
-    colourOf,
     (i) => {
       const r = drones[i]!.route;
       for (let k = 0; k < r.length; k++) {
@@ -458,32 +466,17 @@ function drawRoutes(ctx: CanvasRenderingContext2D, scenario: Scenario, view: Vie
         else ctx.lineTo(view.sx(p[0]), view.sy(p[1]));
       }
     },
-    (first) => {
-      ctx.strokeStyle = COLOURS[colourOf(first)]!;
-      ctx.setLineDash([6, 5]);
-      ctx.stroke();
-      ctx.setLineDash([]);
-    },
+    () => ctx.setLineDash([6, 5]),
   );
-  // The waypoints, circles.
-  batched(
-    ctx,
-    drones.length,
-    COLOURS.length,
-    colourOf,
-    (i) => {
-      const r = drones[i]!.route;
-      for (let k = 1; k < r.length; k++) {
-        const x = view.sx(r[k]![0]), y = view.sy(r[k]![1]);
-        ctx.moveTo(x + 4, y);
-        ctx.arc(x, y, 4, 0, 2 * Math.PI);
-      }
-    },
-    (first) => {
-      ctx.strokeStyle = COLOURS[colourOf(first)]!;
-      ctx.stroke();
-    },
-  );
+  ctx.setLineDash([]);
+  strokeByColour(ctx, drones.length, (i) => {
+    const r = drones[i]!.route;
+    for (let k = 1; k < r.length; k++) {
+      const x = view.sx(r[k]![0]), y = view.sy(r[k]![1]);
+      ctx.moveTo(x + 4, y);
+      ctx.arc(x, y, 4, 0, 2 * Math.PI);
+    }
+  });
   ctx.globalAlpha = 1;
 }
 
@@ -525,21 +518,11 @@ function drawTrails(ctx: CanvasRenderingContext2D, pane: Pane, view: View, spots
   let t: Trail = pane.trails[0]!;
   const sx = (j: number) => view.sx(t.xs[j]!), sy = (j: number) => view.sy(t.ys[j]!);
   ctx.lineWidth = 2 * lw;
-  batched(
-    ctx,
-    pane.n,
-    COLOURS.length,
-    colourOf,
-    (i) => {
-      t = pane.trails[i]!;
-      const live = st[i * STATE.STRIDE + STATE.STATUS] !== STATUS.Landed;
-      addTrail(ctx, t, now, cap, sx, sy, live ? spots.xs[i]! : null, spots.ys[i]!);
-    },
-    (first) => {
-      ctx.strokeStyle = COLOURS[colourOf(first)]!;
-      ctx.stroke();
-    },
-  );
+  strokeByColour(ctx, pane.n, (i) => {
+    t = pane.trails[i]!;
+    const live = st[i * STATE.STRIDE + STATE.STATUS] !== STATUS.Landed;
+    addTrail(ctx, t, now, cap, sx, sy, live ? spots.xs[i]! : null, spots.ys[i]!);
+  });
 }
 
 /** The still part of a pane (ground, grid, routes and waypoints), drawn once per view and kept
