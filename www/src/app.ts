@@ -13,6 +13,7 @@ import { View } from './view';
 import { SideView } from './sideview';
 import type { RandomArea } from './types';
 import { Pool, Cancelled } from './workers';
+import { PerfCounters } from './perf';
 import { SeparationChart } from './charts';
 import { Sliders, scenarioButtons } from './controls';
 import { renderMetrics } from './metrics';
@@ -75,6 +76,8 @@ export class App {
   private cache: { key: string; value: (Inspection | null)[] } = { key: '', value: [] };
   firstFrameAt: number | null = null;
   frames = 0;
+  /** Step and drawing times, for the perf read-out and the bench. */
+  readonly perf = new PerfCounters();
   /** Drawn over each pane after it (the scenario editor's waypoints). */
   readonly overlays: ((ctx: CanvasRenderingContext2D, pane: number, view: View) => void)[] = [];
 
@@ -90,6 +93,9 @@ export class App {
     this.sliders = new Sliders(SLIDERS, (path, v) => this.applyParams(withParam(this.params, path, v)));
     this.sliders.show(this.params);
     byId('defaults').addEventListener('click', () => this.applyParams(structuredClone(this.defaults)));
+    // Opaque canvases (every frame paints the whole ground): the compositor need not blend them
+    // with the page, which in software rendering is a good part of a frame.
+    for (const c of [...this.canvases, ...this.sideCanvases]) c.getContext('2d', { alpha: false });
     for (const c of [...this.canvases, ...this.sideCanvases]) new ResizeObserver(() => this.resize(false)).observe(c);
     this.computeField();
   }
@@ -402,10 +408,12 @@ export class App {
     const now = performance.now();
     if (!force && now - this.lastMetrics < 200) return;
     this.lastMetrics = now;
+    const t0 = performance.now();
     this.lab.updateReports();
     this.chart.sample(this.lab);
     this.chart.update(this.lab.time);
     renderMetrics(this.lab, getParam(this.params, 'metrics.collision_distance_m'), getParam(this.params, 'metrics.stall_s'));
+    this.perf.metricsMs += performance.now() - t0;
   }
 
   /** Index of the live drone nearest to a canvas point within `radius` px, or -1. */
