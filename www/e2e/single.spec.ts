@@ -33,7 +33,11 @@ test('the single file: inspector, key moments, side view, plots, help, scrubbing
   await page.keyboard.press('?');
   await expect(page.getByRole('dialog', { name: 'How to read the lab' })).toBeVisible();
   await page.keyboard.press('Escape');
+  // The dialog's close event (a task after Escape) gives the focus back to its "?" button: wait
+  // for it, or the focus given below could be taken back before the arrow key.
+  await expect(page.locator('#help-open')).toBeFocused();
   await page.locator('.pane[data-pane="1"] .drone-key').first().focus();
+  await expect(page.locator('.pane[data-pane="1"] .drone-key').first()).toBeFocused();
   const x0 = (await page.evaluate(() => window.dffp.lab.state()))[0]![0]!;
   await page.keyboard.press('ArrowRight');
   const s = await page.evaluate(() => window.dffp.lab.state());
