@@ -384,7 +384,7 @@ fn cmd_experiment(kind: Kind, c: &Common, x: Extent) -> Result<()> {
         .collect();
     let thesis = match kind {
         Kind::Table => flown == [Protocol::Ffp, Protocol::Dffp],
-        _ => flown == [Protocol::Dffp] && plan.sizes == experiments_sizes(),
+        _ => flown == [Protocol::Dffp] && plan.sizes == dffp::experiments::random_sizes(),
     };
     let lookahead = params.metrics.lookahead_s;
     out(&match (&result, kind) {
@@ -413,11 +413,6 @@ fn cmd_experiment(kind: Kind, c: &Common, x: Extent) -> Result<()> {
         (Output::Sweep(s), _) => text::sweep(s, x.top, cd),
     });
     Ok(())
-}
-
-/// Table 5.2's own drone counts.
-fn experiments_sizes() -> Vec<usize> {
-    dffp::experiments::random_sizes()
 }
 
 fn cmd_compare(
