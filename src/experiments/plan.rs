@@ -211,14 +211,8 @@ impl Plan {
                 "protocols",
                 "only applies to tables 5.1 and 5.2 (the sweep tunes D-FFP)",
             )),
-            Some(names) if names.is_empty() => {
-                Err(Error::field("protocols", "name at least one protocol"))
-            }
             Some(names) => {
-                let ps = names
-                    .iter()
-                    .map(|n| Protocol::parse(n).map_err(|e| e.context("protocols")))
-                    .collect::<Result<Vec<_>>>()?;
+                let ps = Protocol::parse_names(names.iter().map(String::as_str))?;
                 Ok(plan.with_protocols(&ps))
             }
         }
@@ -574,6 +568,22 @@ mod tests {
         assert!(e(Kind::Table, &o).starts_with("seed: must be a whole number"));
         let bad = crate::error::parse_json::<Options>(r#"{"sedes": 3}"#).unwrap_err();
         assert!(bad.message().contains("unknown field `sedes`"), "{bad}");
+        // Protocols: each once, at least one, tables only; table 5.1 flies `none` first.
+        let with = |names: &[&str]| Options {
+            protocols: Some(names.iter().map(|n| n.to_string()).collect()),
+            ..Options::default()
+        };
+        assert_eq!(
+            e(Kind::Random, &with(&["dffp", "dffp"])),
+            "protocols: \"dffp\" is listed twice"
+        );
+        assert_eq!(
+            e(Kind::Table, &with(&[])),
+            "protocols: needs at least one protocol"
+        );
+        assert!(e(Kind::Sweep, &with(&["dffp"])).starts_with("protocols: only applies"));
+        let t = Plan::new(Kind::Table, &with(&["orca", "none", "ffp"])).unwrap();
+        assert_eq!(t.protocols, [Protocol::None, Protocol::Orca, Protocol::Ffp]);
         let plan = Plan::new(Kind::Table, &opts(None)).unwrap();
         assert!(plan.assemble(vec![], 0.0).is_err());
         assert!(plan.run_units(3, 99, &[], 1).is_err());

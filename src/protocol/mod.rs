@@ -79,8 +79,14 @@ impl Protocol {
 
     /// Parses a comma-separated list (`ffp,dffp,orca`), each name once.
     pub fn parse_list(s: &str) -> Result<Vec<Protocol>> {
+        Protocol::parse_names(s.split(',').map(str::trim).filter(|n| !n.is_empty()))
+    }
+
+    /// Parses a list of names (`--protocols`, an experiment's `protocols`), each name once, at
+    /// least one.
+    pub fn parse_names<'a>(names: impl IntoIterator<Item = &'a str>) -> Result<Vec<Protocol>> {
         let mut out: Vec<Protocol> = Vec::new();
-        for name in s.split(',').map(str::trim).filter(|n| !n.is_empty()) {
+        for name in names {
             let p = Protocol::parse(name).map_err(|e| e.context("protocols"))?;
             if out.contains(&p) {
                 return Err(Error::field(
