@@ -84,6 +84,13 @@ test('the tables with any protocols and seeds equal the command line\'s', async 
   await expect(rows).toHaveCount(5);
   const ho = want.find((r) => r.scenario === 'HO' && r.protocol === 'sdffp')!;
   await expect(rows.nth(3)).toContainText(ho.min_separation_m!.toFixed(2));
+  // Table 5.2 starts from the thesis's own protocol, D-FFP alone.
+  await page.getByRole('tab', { name: 'Table 5.2' }).click();
+  await expect(page.locator('#xp-protocol-dffp')).toBeChecked();
+  for (const p of ['ffp', 'sdffp', 'orca']) await expect(page.locator(`#xp-protocol-${p}`)).not.toBeChecked();
+  // A name given twice is refused, as on the command line.
+  const twice = await page.evaluate(() => window.dffp.random({ protocols: ['dffp', 'dffp'] }).then(() => '', (x: Error) => x.message));
+  expect(twice).toBe('random: protocols: "dffp" is listed twice');
 });
 
 test('bad options get the command line\'s one-line messages', async ({ page }) => {

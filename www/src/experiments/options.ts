@@ -23,6 +23,10 @@ import {
 
 export type Kind = 'table' | 'random' | 'sweep';
 
+/** The protocols the thesis flew besides `none`: table 5.1's and table 5.2's (the core's
+ * `Kind::protocols`). */
+export const THESIS_PROTOCOLS: Record<'table' | 'random', readonly string[]> = { table: ['ffp', 'dffp'], random: ['dffp'] };
+
 /** An experiment, checked. */
 export interface Plan {
   kind: Kind;
@@ -153,13 +157,16 @@ export function makePlan(kind: Kind, opts: unknown = {}): Plan {
       });
       sizes = o.drones as number[];
     }
-    let protocols = kind === 'table' ? ['ffp', 'dffp'] : ['dffp'];
+    let protocols = kind === 'sweep' ? [] : [...THESIS_PROTOCOLS[kind]];
     if (o.protocols !== undefined) {
-      if (!Array.isArray(o.protocols) || o.protocols.length === 0) fail(`protocols: name at least one protocol (got ${JSON.stringify(o.protocols)})`);
-      protocols = o.protocols.map((p, k) => {
+      if (!Array.isArray(o.protocols) || o.protocols.length === 0) fail(`protocols: needs at least one protocol (got ${JSON.stringify(o.protocols)})`);
+      protocols = [];
+      o.protocols.forEach((p, k) => {
         const name = typeof p === 'string' ? p.toLowerCase() : '';
         if (!(PROTOCOLS as readonly string[]).includes(name)) fail(`protocols[${k}]: unknown protocol ${JSON.stringify(p)} (expected none, ffp, dffp, sdffp or orca)`);
-        return name;
+        // Each name once, as Protocol::parse_names has it.
+        if (protocols.includes(name)) fail(`protocols: "${p}" is listed twice`);
+        protocols.push(name);
       });
     }
     // Table 5.1 flies `none` first and once: the others' baseline.

@@ -14,7 +14,7 @@ import { Cancelled } from '../workers';
 import { download } from './download';
 import { Heatmap } from './heatmap';
 import { applySetting } from './ops';
-import { AXES, DEFAULT_SEED, makePlan, type Kind, type Plan } from './options';
+import { AXES, DEFAULT_SEED, makePlan, THESIS_PROTOCOLS, type Kind, type Plan } from './options';
 import type { Finished, Runner } from './run';
 import { SHORT } from '../protocols';
 import { isSeeded, isSweep, protocolTable, SweepTable, table51, table52 } from './tables';
@@ -37,7 +37,9 @@ const TAB_HELP: Record<Tab, string> = {
 
 /** Whether a table plan flies the thesis's protocols (then it is shown beside its figures). */
 function thesisProtocols(plan: Plan): boolean {
-  return plan.protocols.join() === (plan.kind === 'table' ? 'none,ffp,dffp' : 'dffp');
+  if (plan.kind === 'sweep') return true;
+  const thesis = plan.kind === 'table' ? ['none', ...THESIS_PROTOCOLS.table] : THESIS_PROTOCOLS.random;
+  return plan.protocols.join() === thesis.join();
 }
 
 /** Builds a number input. */
@@ -97,7 +99,6 @@ export class ExperimentsView {
     const protocols = el('fieldset', { class: 'xp-protocols', 'data-for': 'tables' }, el('legend', {}, 'Protocols'));
     for (const p of ['ffp', 'dffp', 'sdffp', 'orca']) {
       const box = el('input', { type: 'checkbox', id: `xp-protocol-${p}` }) as HTMLInputElement;
-      box.checked = p === 'ffp' || p === 'dffp';
       this.protocolIns.set(p, box);
       protocols.append(el('label', {}, box, ` ${SHORT[p as keyof typeof SHORT]}`));
     }
@@ -151,6 +152,8 @@ export class ExperimentsView {
     for (const [k, b] of this.tabButtons) b.setAttribute('aria-selected', String(k === t));
     this.help.textContent = TAB_HELP[t];
     this.root.dataset.tab = t;
+    // Each table starts from the thesis's own protocols (FFP and D-FFP; D-FFP for table 5.2).
+    if (t === 'table' || t === 'random') for (const [p, b] of this.protocolIns) b.checked = THESIS_PROTOCOLS[t].includes(p);
     this.updateNote();
     this.renderResult();
   }
@@ -169,9 +172,8 @@ export class ExperimentsView {
     if (seeds !== 1) opts.seeds = seeds;
     if (kind !== 'sweep') {
       const picked = [...this.protocolIns].filter(([, b]) => b.checked).map(([p]) => p);
-      const thesis = kind === 'table' ? ['ffp', 'dffp'] : ['dffp'];
       // The thesis's own set stays the plain request (the same object as without the boxes).
-      if (picked.join() !== thesis.join()) opts.protocols = picked;
+      if (picked.join() !== THESIS_PROTOCOLS[kind].join()) opts.protocols = picked;
     }
     if (kind === 'random') {
       opts.drones = this.dronesIn.value
