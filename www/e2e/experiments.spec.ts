@@ -72,14 +72,16 @@ test('the tables with any protocols and seeds equal the command line\'s', async 
   expect(r).toEqual(cli(['random', '--json', '--protocols', 'dffp,orca', '--drones', '8,12']));
   const e = await page.evaluate(() => window.dffp.table({ protocols: ['ffp', 'dfp'] }).then(() => '', (x: Error) => x.message));
   expect(e).toBe('table: protocols[1]: unknown protocol "dfp" (expected none, ffp, dffp, sdffp or orca)');
-  // In the view: tick SD-FFP, untick FFP; the table has a row per scenario and protocol, with the
+  // In the view: tick SD-FFP and ORCA, untick FFP; the table has a row per scenario and protocol, with the
   // command line's minimum separation.
   await page.getByRole('button', { name: 'Experiments' }).click();
   await page.locator('#xp-protocol-sdffp').check();
+  await page.locator('#xp-protocol-orca').check();
   await page.locator('#xp-protocol-ffp').uncheck();
   await page.locator('#xp-run').click();
-  await expect(page.locator('#xp-status')).toContainText('15 missions in', { timeout: 60_000 });
-  const want = cli(['table', '--json', '--protocols', 'dffp,sdffp']) as RunReport[];
+  // Five scenarios under none, D-FFP, SD-FFP and ORCA.
+  await expect(page.locator('#xp-status')).toContainText('20 missions in', { timeout: 60_000 });
+  const want = cli(['table', '--json', '--protocols', 'dffp,sdffp,orca']) as RunReport[];
   const rows = page.locator('#experiments tr[data-protocol="sdffp"]');
   await expect(rows).toHaveCount(5);
   const ho = want.find((r) => r.scenario === 'HO' && r.protocol === 'sdffp')!;

@@ -9,7 +9,7 @@ import type { App } from '../app';
 import { byId, el } from '../dom';
 import { errorText, showError } from '../errors';
 import { getParam } from '../params';
-import { DEFAULT_PARAMS, PARAM_PATHS, SWEEP_MISSIONS, TABLE_4_1_GRID, TABLE_5_2_SIZES, type Output, type Params, type SweepResult, type SweepRow } from '../types';
+import { CANONICAL, DEFAULT_PARAMS, PARAM_PATHS, SWEEP_MISSIONS, TABLE_4_1_GRID, TABLE_5_2_SIZES, type Output, type Params, type SweepResult, type SweepRow } from '../types';
 import { Cancelled } from '../workers';
 import { download } from './download';
 import { Heatmap } from './heatmap';
@@ -240,7 +240,9 @@ export class ExperimentsView {
 
   /** What the status line says of a finished run. */
   private static summary(f: Finished): string {
-    const missions = f.plan.kind === 'sweep' ? (f.output as SweepResult).missions : f.plan.seeds.length * (f.plan.kind === 'table' ? 15 : f.plan.sizes.length);
+    // A table flies each of its units (scenarios or drone counts) with each protocol and seed.
+    const units = f.plan.kind === 'table' ? CANONICAL.length : f.plan.sizes.length;
+    const missions = f.plan.kind === 'sweep' ? (f.output as SweepResult).missions : f.plan.seeds.length * units * f.plan.protocols.length;
     return `${missions} missions in ${f.wallS.toFixed(2)} s on ${f.workers} worker${f.workers === 1 ? '' : 's'}.`;
   }
 
