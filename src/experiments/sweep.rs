@@ -215,7 +215,7 @@ pub struct SweepRow {
     /// Every mission completed and stayed at or above the collision distance (with every seed).
     pub safe: bool,
     /// Losses of separation over the missions (see `RunReport::los_events`).
-    // A JavaScript number: serde-wasm-bindgen sends u64 as one (exact below 2^53).
+    // A JavaScript number (see sim/report.rs), not a bigint.
     #[ts(type = "number")]
     pub los_events: u64,
     /// With `seeds`: the spread over the seeds.

@@ -10,6 +10,9 @@ use crate::scenario::Scenario;
 use serde::{Deserialize, Serialize};
 use ts_rs::TS;
 
+// The u64 counts below are `#[ts(type = "number")]`: serde-wasm-bindgen sends a u64 to the page
+// as a JavaScript number (exact below 2^53), not the bigint ts-rs would declare.
+
 impl World {
     /// The run's figures so far (final once [`World::done`]); the baseline (time and conflicts)
     /// comes from a separate run with protocol `none`, see [`run`].
@@ -112,7 +115,6 @@ pub struct Baseline {
     /// Mission time with protocol `none`, s; null if even that does not complete.
     pub time_s: Option<f64>,
     /// Conflict events with protocol `none`.
-    // A JavaScript number: serde-wasm-bindgen sends u64 as one (exact below 2^53).
     #[ts(type = "number")]
     pub conflicts: u64,
 }
@@ -132,7 +134,6 @@ pub struct RunReport {
     /// `none`, `ffp` or `dffp`.
     pub protocol: String,
     /// Seed of the noise and loss draws.
-    // A JavaScript number: serde-wasm-bindgen sends u64 as one (exact below 2^53).
     #[ts(type = "number")]
     pub seed: u64,
     /// Every cooperating drone reached its last waypoint within the time limit.
@@ -146,11 +147,9 @@ pub struct RunReport {
     /// Smallest 3-D distance between two airborne drones, m; null with fewer than two.
     pub min_separation_m: Option<f64>,
     /// Distinct pairs of airborne drones that came closer than 10 m.
-    // A JavaScript number: serde-wasm-bindgen sends u64 as one (exact below 2^53).
     #[ts(type = "number")]
     pub possible_collisions: u64,
     /// Times a pair entered the collision distance (a loss of separation, LoS).
-    // A JavaScript number: serde-wasm-bindgen sends u64 as one (exact below 2^53).
     #[ts(type = "number")]
     pub los_events: u64,
     /// Pair-seconds inside the collision distance, s.
@@ -159,7 +158,6 @@ pub struct RunReport {
     pub max_intrusion: f64,
     /// Times a pair entered conflict: predicted, by straight lines, to come inside R within
     /// `metrics.lookahead_s`.
-    // A JavaScript number: serde-wasm-bindgen sends u64 as one (exact below 2^53).
     #[ts(type = "number")]
     pub conflicts: u64,
     /// Intrusion prevention rate, (conflicts - los_events) / conflicts; null with no conflict.
@@ -207,7 +205,6 @@ pub struct DroneReport {
     /// Its smallest distance to another airborne drone, m.
     pub min_separation_m: Option<f64>,
     /// LoS entries of the pairs it is in.
-    // A JavaScript number: serde-wasm-bindgen sends u64 as one (exact below 2^53).
     #[ts(type = "number")]
     pub los_events: u64,
     /// Seconds in LoS, summed over the pairs it is in, s.
@@ -215,7 +212,6 @@ pub struct DroneReport {
     /// Its deepest intrusion, (R - d_min) / R, 0 when none.
     pub max_intrusion: f64,
     /// Conflict entries of the pairs it is in.
-    // A JavaScript number: serde-wasm-bindgen sends u64 as one (exact below 2^53).
     #[ts(type = "number")]
     pub conflicts: u64,
     /// Planned / flown path length; null if it did not finish.
