@@ -31,11 +31,41 @@ pub struct Beacon {
     pub heading: f64,
     /// The sender has landed: it is no longer an obstacle.
     pub landed: bool,
+    /// Where the sender is flying to and whether it has finished (what a sequencing rule
+    /// reads, see [`Intent`]).
+    pub intent: Intent,
     /// The error it carried, m: the white noise plus the sender's GNSS error (before any
     /// truncation to the resolution).
     pub error: DVec3,
     /// The sender's true position when it sent it, m: the channel's range is measured from it.
     pub truth: DVec3,
+}
+
+/// What a beacon says of its sender's plan besides where it is: the waypoint it is flying to
+/// (its end once it has finished) and whether it has finished its route (landing or hovering
+/// at its end). As a manned aircraft's intent travels in ADS-B's target-state messages and a
+/// U-space flight's in its shared operational plan, so that drones converging on one point can
+/// be sequenced ([`crate::protocol::sequencing`]). Sent without noise: it is a plan, not a
+/// measurement.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Intent {
+    /// The waypoint the sender flies to, m (its last one once finished).
+    pub to: DVec3,
+    /// The sender has passed its last waypoint (landing or hovering there).
+    pub finished: bool,
+    /// Its route ends with a landing (otherwise it hovers at its end for good).
+    pub lands: bool,
+}
+
+/// What a drone says of itself in a beacon, besides its position.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Said {
+    /// Compass heading, rad.
+    pub heading: f64,
+    /// It has landed: no longer an obstacle.
+    pub landed: bool,
+    /// Its plan.
+    pub intent: Intent,
 }
 
 /// How beacons are lost on a link (sender to receiver), at mean loss `loss`.
@@ -198,8 +228,7 @@ impl Channel {
         tick: u64,
         pos: DVec3,
         truth: DVec3,
-        heading: f64,
-        landed: bool,
+        said: Said,
     ) -> Option<DVec3> {
         let next = self.next_seq.get_mut(sender)?;
         let seq = *next;
@@ -221,8 +250,9 @@ impl Channel {
             seq,
             sent_tick: tick,
             pos,
-            heading,
-            landed,
+            heading: said.heading,
+            landed: said.landed,
+            intent: said.intent,
             error,
             truth,
         };
@@ -482,8 +512,8 @@ mod tests {
     fn newest_heard_and_timeout() {
         let p = quiet();
         let mut c = Channel::new(2, &p, 1);
-        c.send(0, 0, DVec3::X, DVec3::X, 0.0, false);
-        c.send(0, 10, DVec3::Y, DVec3::Y, 0.0, false);
+        c.send(0, 0, DVec3::X, DVec3::X, Said::default());
+        c.send(0, 10, DVec3::Y, DVec3::Y, Said::default());
         assert_eq!(c.heard(1, 0, 10).unwrap().pos, DVec3::Y);
         // 5 s = 250 steps after arrival it is still held; one step later it is forgotten.
         assert!(c.heard(1, 0, 260).is_some());
@@ -500,8 +530,7 @@ mod tests {
                 0,
                 DVec3::new(3.7, -0.2, 40.9),
                 DVec3::new(3.7, -0.2, 40.9),
-                0.0,
-                false
+                Said::default()
             ),
             Some(DVec3::new(3.7, -0.2, 40.9))
         );
@@ -512,8 +541,7 @@ mod tests {
                 1,
                 DVec3::new(3.7, -0.2, 40.9),
                 DVec3::new(3.7, -0.2, 40.9),
-                0.0,
-                false
+                Said::default()
             ),
             Some(DVec3::new(3.0, -1.0, 40.0))
         );
@@ -526,8 +554,7 @@ mod tests {
                 2,
                 DVec3::new(0.5, 0.5, 0.5),
                 DVec3::new(0.5, 0.5, 0.5),
-                0.0,
-                false
+                Said::default()
             ),
             Some(DVec3::ZERO)
         );
@@ -538,7 +565,7 @@ mod tests {
         let mut p = quiet();
         p.comms.latency_s = 0.1;
         let mut c = Channel::new(2, &p, 1);
-        c.send(0, 0, DVec3::X, DVec3::X, 0.0, false);
+        c.send(0, 0, DVec3::X, DVec3::X, Said::default());
         assert!(c.heard(1, 0, 4).is_none());
         assert_eq!(c.heard(1, 0, 5).unwrap().pos, DVec3::X);
     }
@@ -555,8 +582,7 @@ mod tests {
                 k * 10,
                 DVec3::splat(k as f64),
                 DVec3::splat(k as f64),
-                0.0,
-                false,
+                Said::default(),
             );
             if c.heard(1, 0, k * 10).map(|b| b.seq) == Some(k) {
                 fresh += 1;
@@ -577,7 +603,7 @@ mod tests {
         let mut c = Channel::new(1, &p, 3);
         let mut sq = 0.0;
         for k in 0..3000u64 {
-            c.send(0, k, DVec3::ZERO, DVec3::ZERO, 0.0, false);
+            c.send(0, k, DVec3::ZERO, DVec3::ZERO, Said::default());
             sq += c.newest_delivered(0, k).unwrap().pos.x.powi(2);
         }
         let sigma = (sq / 3000.0).sqrt();
@@ -607,8 +633,7 @@ mod tests {
                         tick,
                         DVec3::splat(tick as f64),
                         DVec3::splat(tick as f64),
-                        0.0,
-                        false,
+                        Said::default(),
                     );
                     sent += 1;
                 }
@@ -643,7 +668,7 @@ mod tests {
         let mut c = Channel::new(receivers + 1, p, seed);
         let mut lost = vec![Vec::new(); receivers];
         for k in 0..n {
-            c.send(0, k * 10, DVec3::ZERO, DVec3::ZERO, 0.0, false);
+            c.send(0, k * 10, DVec3::ZERO, DVec3::ZERO, Said::default());
             for (r, l) in lost.iter_mut().enumerate() {
                 l.push(c.heard(r + 1, 0, k * 10).map(|b| b.seq) != Some(k));
             }
@@ -734,7 +759,7 @@ mod tests {
         for k in 0..n as u64 {
             for s in 0..3 {
                 let sent = c
-                    .send(s, k * 10, DVec3::ZERO, DVec3::ZERO, 0.0, false)
+                    .send(s, k * 10, DVec3::ZERO, DVec3::ZERO, Said::default())
                     .unwrap();
                 for (axis, x) in sent.to_array().into_iter().enumerate() {
                     series[s * 3 + axis].push(x);
@@ -760,11 +785,11 @@ mod tests {
         let mut again = Channel::new(3, &p, 4);
         let mut other = Channel::new(3, &p, 5);
         let first = again
-            .send(0, 0, DVec3::ZERO, DVec3::ZERO, 0.0, false)
+            .send(0, 0, DVec3::ZERO, DVec3::ZERO, Said::default())
             .unwrap();
         assert_eq!(first, DVec3::new(series[0][0], series[1][0], series[2][0]));
         assert_ne!(
-            other.send(0, 0, DVec3::ZERO, DVec3::ZERO, 0.0, false),
+            other.send(0, 0, DVec3::ZERO, DVec3::ZERO, Said::default()),
             Some(first)
         );
     }
@@ -775,28 +800,27 @@ mod tests {
         p.comms.range_m = 100.0;
         let mut c = Channel::new(3, &p, 1);
         // Receiver 1 at the origin, 2 at 150 m; the sender at 60 m from 1, 90 m from 2.
-        c.send(1, 0, DVec3::ZERO, DVec3::ZERO, 0.0, false);
+        c.send(1, 0, DVec3::ZERO, DVec3::ZERO, Said::default());
         c.send(
             2,
             0,
             DVec3::new(150.0, 0.0, 0.0),
             DVec3::new(150.0, 0.0, 0.0),
-            0.0,
-            false,
+            Said::default(),
         );
         let at = DVec3::new(60.0, 0.0, 0.0);
-        c.send(0, 1, at, at, 0.0, false);
+        c.send(0, 1, at, at, Said::default());
         assert!(c.heard(1, 0, 1).is_some());
         assert!(c.heard(2, 0, 1).is_some());
         // It moves to -50 m: 50 m from 1, 200 m from 2, whose last beacon it no longer hears
         // (2 still holds the earlier one until the timeout).
         let at = DVec3::new(-50.0, 0.0, 0.0);
-        c.send(0, 11, at, at, 0.0, false);
+        c.send(0, 11, at, at, Said::default());
         assert_eq!(c.heard(1, 0, 11).map(|b| b.seq), Some(1));
         assert_eq!(c.heard(2, 0, 11).map(|b| b.seq), Some(0));
         // The range is the true positions': a beacon that claims to be near does not carry.
         let (truth, claimed) = (DVec3::new(400.0, 0.0, 0.0), DVec3::new(10.0, 0.0, 0.0));
-        c.send(0, 21, claimed, truth, 0.0, false);
+        c.send(0, 21, claimed, truth, Said::default());
         assert_eq!(c.heard(1, 0, 21).map(|b| b.seq), Some(1));
     }
 }

@@ -199,6 +199,12 @@ declare_params! {
         /// velocity is estimated from its beacons, s (the difference of the beacon held now and the
         /// one held this long ago). 1 s: five beacons, so the 0.5 m noise gives about 0.7 m/s of error.
         velocity_window_s: f64 = 1.0, "s" [in_range(0.0, 5.0)];
+        /// Where a drone waits its turn for a shared waypoint or end, m from the point
+        /// (`protocol::sequencing`: first come, first served). 50 m: beyond the 12 m core and its
+        /// 10 m falloff from a drone at the point and from any other end within the 20 m of a
+        /// shared point, and spaced round a pad wide enough that eight waiting drones keep 15 m.
+        /// 0 switches the rule off.
+        hold_m: f64 = 50.0, "m" [in_range(0.0, 1000.0)];
     }
 
     /// The velocity-obstacle reference (protocol `orca`).

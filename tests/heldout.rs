@@ -3,14 +3,12 @@
 //! (`dffp compare --set heldout` flies the whole set, 100 seeds), on the default channel (white
 //! beacon noise σ 0.5 m, no loss, no latency).
 //!
-//! Two properties, asserted where they hold today: every pair keeps 10 m (no loss of
-//! separation) in every family and random mission; and every cooperating drone reaches its end
-//! in every family whose drones have ends of their own. Where drones share an end or a waypoint
-//! (`pad`, `junction`) SD-FFP holds them off each other for good, so there only the first is
-//! asserted; docs/beyond.md gives the measured state, and these tests are where the second
-//! joins the first once a rule sequences the drones. Beyond this subset, over seeds 101-200,
-//! each property fails once elsewhere: streams at seed 129 (one LoS, 9.83 m) and vertical at
-//! seed 147 (the climbing drone stays under one hovering on its axis), both in docs/beyond.md.
+//! Two properties: every pair keeps 10 m (no loss of separation) in every family and random
+//! mission; and every cooperating drone reaches its end. Where drones share an end or a
+//! waypoint (`pad`, `junction`) the second holds through SD-FFP's sequencing rule
+//! (`protocol::sequencing`: first come, first served, the others waiting at a hold point), so
+//! those two families fly thirty seeds (101-130), and the same runs with the rule switched off
+//! (`sdffp.hold_m` 0) must leave drones short: the rule is what lets them finish.
 #![cfg(not(target_arch = "wasm32"))]
 // Test code: a panic is how a test fails.
 #![allow(
@@ -38,12 +36,15 @@ struct Outcome {
 }
 
 fn fly(case: &Case) -> Vec<Outcome> {
-    let params = Params::default();
-    seeds()
+    fly_with(case, &Params::default(), seeds())
+}
+
+fn fly_with(case: &Case, params: &Params, seeds: Vec<u64>) -> Vec<Outcome> {
+    seeds
         .into_iter()
         .map(|seed| {
             let s = case.scenario(seed).unwrap();
-            let mut w = World::new(&s, Protocol::Sdffp, &params, seed).unwrap();
+            let mut w = World::new(&s, Protocol::Sdffp, params, seed).unwrap();
             w.run_to_end();
             let r = w.report(None);
             Outcome {
@@ -66,6 +67,10 @@ fn fly(case: &Case) -> Vec<Outcome> {
 fn holds(case: Case, finishes: bool) {
     let runs = fly(&case);
     assert_eq!(runs.len(), 10);
+    holds_in(&runs, finishes);
+}
+
+fn holds_in(runs: &[Outcome], finishes: bool) {
     let apart: Vec<String> = runs
         .iter()
         .filter(|o| o.los_events > 0 || o.min_separation_m < 10.0)
@@ -132,14 +137,32 @@ fn overtaking_streams_keep_10_m_and_finish() {
     holds(Case::Family("overtaking"), true);
 }
 
-#[test]
-fn shared_pads_keep_10_m() {
-    holds(Case::Family("pad"), false);
+/// The shared-point families over seeds 101-130: with the sequencing rule every drone
+/// finishes and every pair keeps 10 m; without it (`sdffp.hold_m` 0) some drones never reach
+/// their ends in the same runs.
+fn sequenced(family: &'static str) {
+    let case = Case::Family(family);
+    let thirty = Set::Heldout.seeds(None, Some(30)).unwrap();
+    let runs = fly_with(&case, &Params::default(), thirty.clone());
+    assert_eq!(runs.len(), 30);
+    holds_in(&runs, true);
+    let mut off = Params::default();
+    off.sdffp.hold_m = 0.0;
+    let short: usize = fly_with(&case, &off, thirty)
+        .iter()
+        .map(|o| o.unfinished.len())
+        .sum();
+    assert!(short > 0, "{family}: every drone finished without the rule");
 }
 
 #[test]
-fn shared_junctions_keep_10_m() {
-    holds(Case::Family("junction"), false);
+fn shared_pads_keep_10_m_and_finish_in_turn() {
+    sequenced("pad");
+}
+
+#[test]
+fn shared_junctions_keep_10_m_and_finish_in_turn() {
+    sequenced("junction");
 }
 
 #[test]

@@ -4,6 +4,7 @@
 //! - [`dffp`]: the Directional Force Field Protocol; its lobe is [`dffp::lobe`].
 //! - [`sdffp`]: our safe variant of D-FFP (not the thesis's).
 //! - [`orca`]: horizontal ORCA, the velocity-obstacle reference.
+//! - [`sequencing`]: SD-FFP's first-come-first-served rule at shared waypoints and ends.
 //! - `none`: attraction only, the baseline for the time overhead.
 //! - [`explain`]: one control step taken apart term by term, for the lab's step inspector.
 
@@ -12,6 +13,7 @@ pub mod explain;
 pub mod ffp;
 pub mod orca;
 pub mod sdffp;
+pub mod sequencing;
 
 use crate::error::{Error, Result};
 use crate::params::Params;

@@ -23,6 +23,18 @@
 //!    rule does not break the symmetry. What does is the beacon noise, or without noise the
 //!    drones' control steps and beacons, which fall at different ticks by drone order.
 //!
+//! 4. **Settling at the waypoint.** Within `core_falloff_m` of its waypoint, a hovering
+//!    obstacle (tracked speed under [`HOVERING_M_S`]) pushes only inside its full-strength
+//!    radius, without the falloff beyond. A waypoint 12-22 m from a hovering drone is a safe
+//!    place to be, but the falloff's push there outweighs the pull, which fades near the
+//!    waypoint: the drone would hover for good a few metres outside the waypoint's radius.
+//!    The full-strength radius (the core, its braking distance and the tracker's widening)
+//!    still keeps it off; a moving obstacle keeps its falloff.
+//! 5. **Sequencing at shared points** (waypoints or ends within 20 m of each other: a
+//!    junction, a landing pad): first come, first served, the others waiting at a hold point
+//!    ([`super::sequencing`], applied by the simulation before the step: it changes the
+//!    waypoint flown to, not the field).
+//!
 //! Every term is a sum over obstacles of a vector from what the drone hears: still a field,
 //! but one that reads velocities (docs/beyond.md says what each cure buys and what did not work).
 
@@ -53,10 +65,21 @@ pub(crate) fn braking_radius(closing: f64, p: &Params) -> f64 {
 /// The core's strength at distance `d` with full-strength radius `r`: 1 inside, falling
 /// linearly to 0 over `core_falloff_m`.
 pub fn core(d: f64, r: f64, p: &crate::params::SdffpParams) -> f64 {
+    core_over(d, r, p.core_falloff_m)
+}
+
+/// Below this tracked speed an obstacle counts as hovering for the settling at the waypoint,
+/// m/s: 1 m/s, twice the velocity error the tracker leaves from 0.5 m of beacon noise, and a
+/// tenth of the top speed.
+pub const HOVERING_M_S: f64 = 1.0;
+
+/// The core's strength at distance `d` with full-strength radius `r` and falloff `falloff`
+/// m: 1 inside, falling linearly to 0 over the falloff (none beyond `r` when it is 0).
+fn core_over(d: f64, r: f64, falloff: f64) -> f64 {
     if d <= r {
         1.0
-    } else if p.core_falloff_m > 0.0 {
-        (1.0 - (d - r) / p.core_falloff_m).clamp(0.0, 1.0)
+    } else if falloff > 0.0 {
+        (1.0 - (d - r) / falloff).clamp(0.0, 1.0)
     } else {
         0.0
     }
@@ -111,7 +134,9 @@ pub fn repulsion(
     let reduction = z_reduction(own.pos.z, target.z, own.limits);
     // The prediction looks no further than the waypoint: the drone stops there.
     let speed = motion.own_vel.length().max(0.5);
-    let horizon = sp.horizon_s.min(own.pos.distance(target) / speed);
+    let to_target = own.pos.distance(target);
+    let horizon = sp.horizon_s.min(to_target / speed);
+    let settling = to_target < sp.core_falloff_m;
     let mut field = DVec3::ZERO;
     let mut resolution = DVec3::ZERO;
     for (k, o) in obstacles.iter().enumerate() {
@@ -124,7 +149,12 @@ pub fn repulsion(
         // The core and the protected radius both grow with how uncertain the obstacle is.
         let widening = motion.widening(k, p);
         let protected = sp.protected_m + widening;
-        let c = core(d, braking_radius(closing, p) + widening, sp);
+        let falloff = if settling && motion.of(k).length() < HOVERING_M_S {
+            0.0
+        } else {
+            sp.core_falloff_m
+        };
+        let c = core_over(d, braking_radius(closing, p) + widening, falloff);
         let lobe = dffp::strength(own.pos, own.heading, o.pos, o.heading, &p.dffp)
             * gate(m.length(), protected);
         let s = lobe.max(c);

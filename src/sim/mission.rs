@@ -196,6 +196,27 @@ impl Drone {
         None
     }
 
+    /// What its beacons say of its plan: the waypoint it flies to (its last once finished, its
+    /// first leg's end while it waits) and whether it has finished.
+    pub(crate) fn intent(&self, spec: &DroneSpec) -> crate::comms::Intent {
+        let finished = matches!(
+            self.status,
+            Status::Landing | Status::Landed | Status::Hovering
+        );
+        let to = spec
+            .route
+            .get(self.waypoint)
+            .or(spec.route.last())
+            .copied()
+            .map(v3)
+            .unwrap_or(self.craft.pos);
+        crate::comms::Intent {
+            to,
+            finished,
+            lands: spec.land,
+        }
+    }
+
     /// One physics step of the airframe, tracking `command` (its control's command, or what a
     /// lagged response makes of it); a held drone stays where the user put it, a landed one
     /// stays on the ground.

@@ -23,11 +23,12 @@ pub mod report;
 pub mod timeline;
 pub(crate) mod tracks;
 
-use crate::comms::Channel;
+use crate::comms::{Channel, Said};
 use crate::error::{positive, Error, Result};
 use crate::metrics::stalls::Stalls;
 use crate::metrics::{Conflicts, Los, Separation, Zone};
 use crate::params::Params;
+use crate::protocol::sequencing::{give_way, Claim};
 use crate::protocol::{control_step, Motion, Obstacle, Ownship, Protocol};
 use crate::scenario::Scenario;
 use ardusim::ArduSim;
@@ -269,11 +270,18 @@ impl World {
             if !self.ardusim.beacons(d) {
                 continue;
             }
-            let landed = d.status == Status::Landed;
+            let said = Said {
+                heading: d.craft.heading,
+                landed: d.status == Status::Landed,
+                intent: self
+                    .scenario
+                    .drones
+                    .get(i)
+                    .map(|spec| d.intent(spec))
+                    .unwrap_or_default(),
+            };
             let pos = self.ardusim.known_pos(i, d.craft.pos);
-            let sent = self
-                .channel
-                .send(i, t, pos, d.craft.pos, d.craft.heading, landed);
+            let sent = self.channel.send(i, t, pos, d.craft.pos, said);
             if let Some(p) = sent {
                 self.beacons.sent(i, p);
             }
@@ -317,7 +325,7 @@ impl World {
         let (Some(spec), Some(d)) = (self.scenario.drones.get(i), self.drones.get_mut(i)) else {
             return;
         };
-        let Some(target) = d.advance_mission(spec, self.tick, &self.params) else {
+        let Some(waypoint) = d.advance_mission(spec, self.tick, &self.params) else {
             self.stalls.settle(i, self.tick);
             return;
         };
@@ -325,7 +333,7 @@ impl World {
         let stall_ticks = self.params.stall_ticks();
         let (pos, wp) = (d.craft.pos, d.waypoint);
         self.stalls
-            .observe(i, wp, pos.distance(target), pos, self.tick, stall_ticks);
+            .observe(i, wp, pos.distance(waypoint), pos, self.tick, stall_ticks);
         let own = Ownship {
             pos: known,
             heading: d.craft.heading,
@@ -377,6 +385,21 @@ impl World {
                 );
             }
         }
+        // SD-FFP waits its turn at a shared waypoint or end: it flies to its hold point instead.
+        let target = if protocol == Protocol::Sdffp {
+            let channel = &self.channel;
+            let tick = self.tick;
+            let claims = self.obstacles.iter().filter_map(|o| {
+                channel.heard(i, o.index, tick).map(|b| Claim {
+                    index: o.index,
+                    pos: o.pos,
+                    intent: b.intent,
+                })
+            });
+            give_way(i, own.pos, waypoint, claims, &self.params).map_or(waypoint, |y| y.hold)
+        } else {
+            waypoint
+        };
         let motion = Motion {
             own_vel,
             obstacle_vel: &self.motion,

@@ -324,7 +324,7 @@ mod tests {
         for k in 0..20u64 {
             let t = k * 10;
             let pos = DVec3::new(8.0 * t as f64 * 0.02, 0.0, 40.0);
-            c.send(1, t, pos, pos, 0.0, false);
+            c.send(1, t, pos, pos, crate::comms::Said::default());
         }
         let o = [Obstacle {
             pos: DVec3::ZERO,
@@ -340,7 +340,13 @@ mod tests {
         );
         // Only one beacon so far: unknown, zero.
         let mut c = Channel::new(2, &p, 1);
-        c.send(1, 0, DVec3::ZERO, DVec3::ZERO, 0.0, false);
+        c.send(
+            1,
+            0,
+            DVec3::ZERO,
+            DVec3::ZERO,
+            crate::comms::Said::default(),
+        );
         estimate(0, &o, &c, 5, 50, 0.02, &mut out);
         assert_eq!(out[0], DVec3::ZERO);
     }
@@ -353,6 +359,7 @@ mod tests {
             pos,
             heading: 0.0,
             landed: false,
+            intent: crate::comms::Intent::default(),
             error: DVec3::ZERO,
             truth: pos,
         }
@@ -470,7 +477,9 @@ mod tests {
                 let mut track: Option<Track> = None;
                 for k in 0..100u64 {
                     let truth = path(k as f64 * 0.2);
-                    let sent = c.send(1, k * 10, truth, truth, 0.0, false).unwrap();
+                    let sent = c
+                        .send(1, k * 10, truth, truth, crate::comms::Said::default())
+                        .unwrap();
                     let b = beacon(k, k * 10, sent);
                     match &mut track {
                         Some(t) => t.take(&b, &m),

@@ -277,7 +277,15 @@ protected_m: number,
  * velocity is estimated from its beacons, s (the difference of the beacon held now and the
  * one held this long ago). 1 s: five beacons, so the 0.5 m noise gives about 0.7 m/s of error.
  */
-velocity_window_s: number, };
+velocity_window_s: number, 
+/**
+ * Where a drone waits its turn for a shared waypoint or end, m from the point
+ * (`protocol::sequencing`: first come, first served). 50 m: beyond the 12 m core and its
+ * 10 m falloff from a drone at the point and from any other end within the 20 m of a
+ * shared point, and spaced round a pad wide enough that eight waiting drones keep 15 m.
+ * 0 switches the rule off.
+ */
+hold_m: number, };
 
 /**
  * ORCA, the velocity-obstacle reference (protocol `orca`): horizontal ORCA (van den Berg et
@@ -1563,7 +1571,8 @@ export const DEFAULT_PARAMS: Params = {
     "core_falloff_m": 10.0,
     "horizon_s": 10.0,
     "protected_m": 20.0,
-    "velocity_window_s": 1.0
+    "velocity_window_s": 1.0,
+    "hold_m": 50.0
   },
   "orca": {
     "time_horizon_s": 5.0,
@@ -1890,7 +1899,7 @@ export const NUMERIC_FIELDS: string[] = [
 export const INTERVAL: string = "Student t 95 % confidence interval of the mean";
 
 /** The runs CSV's header line, as the core writes it. */
-export const RUNS_CSV_HEADER: string = "scenario,protocol,seed,ffp.fr_dist,ffp.alpha,dffp.fr_dist,dffp.alpha,dffp.dir_factor,dffp.dir_ratio,dffp.floor_min,dffp.ceiling_max,dffp.limit_margin,dffp.altitude_band,control.max_speed,control.t_dist,control.repulsion_gain,control.waypoint_radius,control.period_s,drone.accel_h,drone.climb_rate,drone.descent_rate,drone.accel_z,drone.yaw_rate_deg_s,drone.physics_dt_s,comms.beacon_period_s,comms.timeout_s,comms.loss,comms.latency_s,comms.noise_sigma_m,comms.gnss_sigma_m,comms.gnss_tau_s,comms.range_m,comms.loss_burst,metrics.collision_distance_m,metrics.lookahead_s,metrics.conflict_interval_s,metrics.stall_s,metrics.los_half_height_m,sdffp.core_m,sdffp.reaction_s,sdffp.core_falloff_m,sdffp.horizon_s,sdffp.protected_m,sdffp.velocity_window_s,orca.time_horizon_s,orca.radius_m,orca.velocity_window_s,tracker.accel_m_s2,tracker.widen_sigmas,ardusim.velocity_tau_s,ardusim.beacon_quantum_m,ardusim.telemetry_period_s,completed,mission_time_s,baseline_time_s,overhead_s,min_separation_m,possible_collisions,los_events,los_time_s,max_intrusion,conflicts,ipr,dep,route_efficiency,route_efficiency_left_out,extra_distance_m,drone,drone_completed,drone_time_s,drone_path_length_m,drone_min_separation_m\n";
+export const RUNS_CSV_HEADER: string = "scenario,protocol,seed,ffp.fr_dist,ffp.alpha,dffp.fr_dist,dffp.alpha,dffp.dir_factor,dffp.dir_ratio,dffp.floor_min,dffp.ceiling_max,dffp.limit_margin,dffp.altitude_band,control.max_speed,control.t_dist,control.repulsion_gain,control.waypoint_radius,control.period_s,drone.accel_h,drone.climb_rate,drone.descent_rate,drone.accel_z,drone.yaw_rate_deg_s,drone.physics_dt_s,comms.beacon_period_s,comms.timeout_s,comms.loss,comms.latency_s,comms.noise_sigma_m,comms.gnss_sigma_m,comms.gnss_tau_s,comms.range_m,comms.loss_burst,metrics.collision_distance_m,metrics.lookahead_s,metrics.conflict_interval_s,metrics.stall_s,metrics.los_half_height_m,sdffp.core_m,sdffp.reaction_s,sdffp.core_falloff_m,sdffp.horizon_s,sdffp.protected_m,sdffp.velocity_window_s,sdffp.hold_m,orca.time_horizon_s,orca.radius_m,orca.velocity_window_s,tracker.accel_m_s2,tracker.widen_sigmas,ardusim.velocity_tau_s,ardusim.beacon_quantum_m,ardusim.telemetry_period_s,completed,mission_time_s,baseline_time_s,overhead_s,min_separation_m,possible_collisions,los_events,los_time_s,max_intrusion,conflicts,ipr,dep,route_efficiency,route_efficiency_left_out,extra_distance_m,drone,drone_completed,drone_time_s,drone_path_length_m,drone_min_separation_m\n";
 
 /** Seconds between two trajectory rows, by default. */
 export const TRAJECTORY_EVERY_S: number = 0.2;
@@ -1953,6 +1962,7 @@ export const PARAM_PATHS: string[] = [
   "sdffp.horizon_s",
   "sdffp.protected_m",
   "sdffp.velocity_window_s",
+  "sdffp.hold_m",
   "orca.time_horizon_s",
   "orca.radius_m",
   "orca.velocity_window_s",
