@@ -23,8 +23,6 @@ use crate::scenario::families::{self, FAMILIES, FAMILY_PREFIX};
 use crate::scenario::{builtin, hard::HARD_NAMES, random, Scenario};
 use crate::sim::{baseline, round6, Baseline, RunReport, World};
 use serde::Serialize;
-use std::sync::atomic::{AtomicUsize, Ordering};
-use std::sync::Mutex;
 
 /// One case of the comparison: a built-in scenario, or random missions of N drones (drawn
 /// from each seed).
@@ -351,12 +349,8 @@ pub fn compare(
     let jobs: Vec<(usize, u64)> = (0..cases.len())
         .flat_map(|c| seeds.iter().map(move |&s| (c, s)))
         .collect();
-    let next = AtomicUsize::new(0);
-    let results: Mutex<Vec<Option<Result<Vec<Outcome>>>>> =
-        Mutex::new((0..jobs.len()).map(|_| None).collect());
-    let work = || loop {
-        let k = next.fetch_add(1, Ordering::Relaxed);
-        let Some(&(c, seed)) = jobs.get(k) else { break };
+    let flown: Vec<Vec<Outcome>> = super::queue(jobs.len(), threads, "comparison", |k| {
+        let &(c, seed) = jobs.get(k).ok_or_else(|| Error::new("no such job"))?;
         let one = || -> Result<Vec<Outcome>> {
             let case = cases.get(c).ok_or_else(|| Error::new("no such case"))?;
             let s = case.scenario(seed)?;
@@ -368,26 +362,8 @@ pub fn compare(
         };
         let r = one();
         progress.add(protocols.len() + 1);
-        if let Ok(mut all) = results.lock() {
-            if let Some(slot) = all.get_mut(k) {
-                *slot = Some(r);
-            }
-        }
-    };
-    let threads = threads.clamp(1, jobs.len().max(1));
-    std::thread::scope(|s| {
-        for _ in 1..threads {
-            s.spawn(work);
-        }
-        work();
-    });
-    let results = results
-        .into_inner()
-        .map_err(|_| Error::new("a comparison thread failed"))?;
-    let mut flown: Vec<Vec<Outcome>> = Vec::with_capacity(jobs.len());
-    for r in results {
-        flown.push(r.ok_or_else(|| Error::new("a comparison run is missing"))??);
-    }
+        r
+    })?;
     let mut cells = Vec::new();
     for (c, case) in cases.iter().enumerate() {
         for (k, &p) in protocols.iter().enumerate() {

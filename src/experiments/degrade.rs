@@ -19,8 +19,6 @@ use crate::params::Params;
 use crate::protocol::Protocol;
 use crate::sim::{round6, World};
 use serde::Serialize;
-use std::sync::atomic::{AtomicUsize, Ordering};
-use std::sync::Mutex;
 
 /// One axis: a channel parameter and the values it is flown at, from the clean end.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -235,14 +233,8 @@ pub fn degrade(
             (0..plan.cases.len()).flat_map(move |c| plan.seeds.iter().map(move |&s| (p, c, s)))
         })
         .collect();
-    let next = AtomicUsize::new(0);
-    let results: Mutex<Vec<Option<Result<Vec<Tally>>>>> =
-        Mutex::new((0..jobs.len()).map(|_| None).collect());
-    let work = || loop {
-        let k = next.fetch_add(1, Ordering::Relaxed);
-        let Some(&(p, c, seed)) = jobs.get(k) else {
-            break;
-        };
+    let flown: Vec<Vec<Tally>> = super::queue(jobs.len(), threads, "degradation", |k| {
+        let &(p, c, seed) = jobs.get(k).ok_or_else(|| Error::new("no such job"))?;
         let one = || -> Result<Vec<Tally>> {
             let case = plan
                 .cases
@@ -256,26 +248,8 @@ pub fn degrade(
         };
         let r = one();
         progress.add(plan.protocols.len());
-        if let Ok(mut all) = results.lock() {
-            if let Some(slot) = all.get_mut(k) {
-                *slot = Some(r);
-            }
-        }
-    };
-    let threads = threads.clamp(1, jobs.len().max(1));
-    std::thread::scope(|s| {
-        for _ in 1..threads {
-            s.spawn(work);
-        }
-        work();
-    });
-    let results = results
-        .into_inner()
-        .map_err(|_| Error::new("a degradation thread failed"))?;
-    let mut flown: Vec<Vec<Tally>> = Vec::with_capacity(jobs.len());
-    for r in results {
-        flown.push(r.ok_or_else(|| Error::new("a degradation run is missing"))??);
-    }
+        r
+    })?;
     let mut out = Vec::new();
     for (pi, (axis, value)) in points.iter().enumerate() {
         for (k, &protocol) in plan.protocols.iter().enumerate() {

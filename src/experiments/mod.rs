@@ -140,8 +140,77 @@ fn spread<T: Send>(
     Ok(out)
 }
 
+/// Runs `f` for each of `0..n` on `threads` threads that take the next index as each finishes
+/// (a work queue: jobs of very different lengths, as a ring of 12 beside a head-on, balance
+/// where [`parallel`]'s contiguous chunks would not); the results come back in index order,
+/// and the first error by index is returned. Native only: the page's workers run one job each.
+#[cfg(not(target_arch = "wasm32"))]
+pub fn queue<T: Send>(
+    n: usize,
+    threads: usize,
+    what: &str,
+    f: impl Fn(usize) -> Result<T> + Sync,
+) -> Result<Vec<T>> {
+    use std::sync::Mutex;
+    let next = AtomicUsize::new(0);
+    let results: Mutex<Vec<Option<Result<T>>>> = Mutex::new((0..n).map(|_| None).collect());
+    let work = || loop {
+        let k = next.fetch_add(1, Ordering::Relaxed);
+        if k >= n {
+            break;
+        }
+        let r = f(k);
+        if let Ok(mut all) = results.lock() {
+            if let Some(slot) = all.get_mut(k) {
+                *slot = Some(r);
+            }
+        }
+    };
+    let threads = threads.clamp(1, n.max(1));
+    std::thread::scope(|s| {
+        for _ in 1..threads {
+            s.spawn(work);
+        }
+        work();
+    });
+    let results = results
+        .into_inner()
+        .map_err(|_| Error::new(format!("a {what} thread failed")))?;
+    results
+        .into_iter()
+        .map(|r| r.ok_or_else(|| Error::new(format!("a {what} run is missing")))?)
+        .collect()
+}
+
 /// The mean over drones of each drone's minimum separation, m (the thesis's "promedio dist. min.").
 pub(crate) fn mean_min_separation(r: &RunReport) -> Option<f64> {
     let v: Vec<f64> = r.drones.iter().filter_map(|d| d.min_separation_m).collect();
     (!v.is_empty()).then(|| v.iter().sum::<f64>() / v.len() as f64)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[cfg(not(target_arch = "wasm32"))]
+    #[test]
+    fn queue_keeps_the_order_and_returns_the_first_error() {
+        // Jobs of uneven length on three threads still come back in index order.
+        let v = queue(50, 3, "test", |k| {
+            std::thread::sleep(std::time::Duration::from_micros((k % 7) as u64 * 50));
+            Ok(k * k)
+        })
+        .unwrap();
+        assert_eq!(v, (0..50).map(|k| k * k).collect::<Vec<_>>());
+        let e = queue(20, 4, "test", |k| {
+            if k == 13 || k == 17 {
+                Err(Error::new(format!("job {k}")))
+            } else {
+                Ok(k)
+            }
+        })
+        .unwrap_err();
+        assert_eq!(e.to_string(), "job 13");
+        assert!(queue(0, 4, "test", Ok).unwrap().is_empty());
+    }
 }
