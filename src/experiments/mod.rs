@@ -188,11 +188,10 @@ pub(crate) fn mean_min_separation(r: &RunReport) -> Option<f64> {
     (!v.is_empty()).then(|| v.iter().sum::<f64>() / v.len() as f64)
 }
 
-#[cfg(test)]
+#[cfg(all(test, not(target_arch = "wasm32")))]
 mod tests {
     use super::*;
 
-    #[cfg(not(target_arch = "wasm32"))]
     #[test]
     fn queue_keeps_the_order_and_returns_the_first_error() {
         // Jobs of uneven length on three threads still come back in index order.
