@@ -14,6 +14,7 @@
 //! carry whole metres, which its model in the world asks for.
 
 use crate::params::Params;
+pub use crate::protocol::sequencing::Intent;
 use crate::rng::{gaussian, gaussian_pair, uniform, Purpose, Streams};
 use glam::DVec3;
 use std::collections::VecDeque;
@@ -39,22 +40,6 @@ pub struct Beacon {
     pub error: DVec3,
     /// The sender's true position when it sent it, m: the channel's range is measured from it.
     pub truth: DVec3,
-}
-
-/// What a beacon says of its sender's plan besides where it is: the waypoint it is flying to
-/// (its end once it has finished) and whether it has finished its route (landing or hovering
-/// at its end). As a manned aircraft's intent travels in ADS-B's target-state messages and a
-/// U-space flight's in its shared operational plan, so that drones converging on one point can
-/// be sequenced ([`crate::protocol::sequencing`]). Sent without noise: it is a plan, not a
-/// measurement.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct Intent {
-    /// The waypoint the sender flies to, m (its last one once finished).
-    pub to: DVec3,
-    /// The sender has passed its last waypoint (landing or hovering there).
-    pub finished: bool,
-    /// Its route ends with a landing (otherwise it hovers at its end for good).
-    pub lands: bool,
 }
 
 /// What a drone says of itself in a beacon, besides its position.

@@ -4,7 +4,7 @@
 //! rule is the one a tower applies to a runway: **first come, first served, one at a time.**
 //!
 //! - **Who shares.** A neighbour shares the point P a drone flies to when the waypoint its
-//!   beacon says it flies to ([`crate::comms::Intent`]) lies within `sdffp.protected_m` (20 m)
+//!   beacon says it flies to ([`Intent`]) lies within `sdffp.protected_m` (20 m)
 //!   of P: two drones at points closer than that push each other off them.
 //! - **Who comes first.** The one nearer its point (what its time to the point is at a common
 //!   speed); two whose distances differ by less than [`TIE_S`] of flight at `control.max_speed`
@@ -26,9 +26,24 @@
 //! differently near the tie; if both wait, both reach their hold points, where their distances
 //! are level and the scenario order decides the same way for both.
 
-use crate::comms::Intent;
 use crate::params::Params;
 use glam::DVec3;
+
+/// What a beacon says of its sender's plan besides where it is: the waypoint it is flying to
+/// (its end once it has finished) and whether it has finished its route (landing or hovering
+/// at its end). As a manned aircraft's intent travels in ADS-B's target-state messages and a
+/// U-space flight's in its shared operational plan, so that drones converging on one point can
+/// be sequenced (this module's rule). Sent without noise: it is a plan, not a
+/// measurement.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Intent {
+    /// The waypoint the sender flies to, m (its last one once finished).
+    pub to: DVec3,
+    /// The sender has passed its last waypoint (landing or hovering there).
+    pub finished: bool,
+    /// Its route ends with a landing (otherwise it hovers at its end for good).
+    pub lands: bool,
+}
 
 /// Two drones whose times to their points differ by less than this are level, s: the order is
 /// then the scenario's. 1 s: 10 m at the 10 m/s top speed, several times the beacon noise's
