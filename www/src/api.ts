@@ -132,6 +132,9 @@ export function makeApi({ model, clock, panes, chart, strip, baselines, pool }: 
         return { cx: v.cx, cy: v.cy, scale: v.scale };
       },
       chartLegend: () => chart.legendText(),
+      /** What each pane's plan drew in its last frame: the level of detail (see view/render/lod.ts),
+       * the drones' spacing on the screen and the layers' order. */
+      drawn: () => panes.plans.map((v) => v.drawn),
       /** Each pane's closest pair as last drawn: {distance, pair, inside} (inside: drawn red). */
       danger: () => panes.plans.map((v) => (v.closest ? { distance: v.closest.distance, pair: [v.closest.a, v.closest.b], inside: v.closest.inside } : null)),
       /** The run flown ahead: its last step, whether that is the run's end, and each pane's

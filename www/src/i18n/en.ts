@@ -252,6 +252,8 @@ export const en = {
   'err.randomSeed': 'random seed: must be a whole number from 0 to 2^53 - 1 (got "{got}")',
   // Plurals
   'drones': { one: '{n} drone', other: '{n} drones' },
+  // A crowd past the page's cap (view/panes.ts)
+  'crowd.over': '{n} drones: more than the {max} this page flies live. Drawn at the lowest detail (a dot per drone, no fields or labels); it may play slower than real time.',
 } satisfies Record<string, Msg>;
 
 /** A message's key. */

@@ -237,6 +237,8 @@ export const es: Record<Key, Msg> = {
   'err.randomN': 'N aleatoria: debe ser un número entero de 1 a {max} (se recibió "{got}")',
   'err.randomSeed': 'semilla aleatoria: debe ser un número entero de 0 a 2^53 - 1 (se recibió "{got}")',
   'drones': { one: '{n} dron', many: '{n} de drones', other: '{n} drones' },
+  // Una multitud por encima del límite de la página (view/panes.ts)
+  'crowd.over': '{n} drones: más de los {max} que esta página vuela en directo. Se dibujan con el menor detalle (un punto por dron, sin campos ni etiquetas); puede ir más lento que el tiempo real.',
 };
 
 /** Las palabras del núcleo (descripciones de escenarios, nombres de parámetros) en español. */

@@ -5,7 +5,7 @@
 import { SPEEDS, type Clock } from '../model/clock';
 import { errorText } from '../model/errors';
 import type { LabModel } from '../model/lab';
-import { MAX_PAGE_DRONES, PROTOCOLS, type Protocol } from '../types';
+import { PROTOCOLS, type Protocol } from '../types';
 import { showError } from '../view/errors';
 
 /** What opens a lesson (teaching/lessons.ts), so the address can link one. */
@@ -46,7 +46,9 @@ export function applyUrl(model: LabModel, clock: Clock, search: string, lessons?
   }
   const name = q.get('scenario') ?? 'CR90';
   try {
-    const drones = whole(q, 'drones', 1, MAX_PAGE_DRONES);
+    // Past the page's cap (MAX_PAGE_DRONES) a crowd is still flown, at the lowest detail and
+    // with a warning (view/panes.ts); the core refuses past its own limit, naming it.
+    const drones = whole(q, 'drones', 1, Number.MAX_SAFE_INTEGER);
     const seed = whole(q, 'seed', 0, Number.MAX_SAFE_INTEGER);
     const ps = protocols(q);
     if (ps) model.setProtocols(ps);

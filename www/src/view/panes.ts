@@ -5,6 +5,7 @@
 // draws them every frame, and each drawn frame is a 'frame' event for the parts that follow the
 // run on the screen.
 
+import { t } from '../i18n';
 import { Emitter } from '../model/events';
 import type { LabModel } from '../model/lab';
 import { getParam } from '../model/params';
@@ -14,11 +15,12 @@ import { type Overlay, PlanView } from './plan-view';
 import { type FieldShapes, lobeShapes } from './render/fields';
 import type { DrawOptions } from './render/style';
 import { SideView } from './side-view';
+import { MAX_PAGE_DRONES } from '../types';
 
 export class Panes extends Emitter<{ frame: [] }> {
   readonly plans: PlanView[];
   readonly sides: SideView[];
-  readonly #opt: DrawOptions = { vectors: false, fields: true, trails: true, routes: true, scale: 1 };
+  readonly #opt: DrawOptions = { vectors: false, fields: true, trails: true, routes: true, scale: 1, lod: new URLSearchParams(location.search).get('lod') !== 'off' };
   /** The user zoomed or panned: a resize keeps their view instead of fitting again. */
   #userView = false;
   #lobes: FieldShapes;
@@ -46,6 +48,10 @@ export class Panes extends Emitter<{ frame: [] }> {
     model.on('loaded', () => {
       const lab = model.lab;
       byId('description').textContent = scenarioText(lab.scenario.name, lab.scenario.description);
+      // Past the page's cap the crowd still flies, drawn at the lowest detail: the page says so.
+      const warn = byId('crowd-warning');
+      warn.hidden = lab.n <= MAX_PAGE_DRONES;
+      warn.textContent = warn.hidden ? '' : t('crowd.over', { n: lab.n, max: MAX_PAGE_DRONES });
       lab.panes.forEach((p, k) => {
         const h = document.getElementById(`pane-title-${k}`);
         if (h) h.textContent = title(p.protocol);
@@ -176,7 +182,7 @@ export class Panes extends Emitter<{ frame: [] }> {
     const ins = model.inspections();
     lab.panes.forEach((p, k) => {
       const sel = i === null ? null : { drone: i, inspection: ins[k] ?? null };
-      this.plans[k]?.draw(k, p, lab.scenario, model.params, this.#lobes, this.#opt, sel, this.#overlays);
+      this.plans[k]?.draw(k, p, lab.scenario, model.params, this.#lobes, this.#opt, sel, this.#overlays, this.#opt.lod);
       this.sides[k]?.paint(p, lab.scenario, model.reference(), model.params, this.#opt);
     });
     this.#drawn++;

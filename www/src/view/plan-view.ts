@@ -6,7 +6,7 @@ import type { Pane } from '../model/sim';
 import type { Params, Scenario } from '../types';
 import { Camera } from './camera';
 import type { FieldShapes } from './render/fields';
-import { PlanPainter } from './render/plan';
+import { type Drawn, PlanPainter } from './render/plan';
 import type { Selection } from './render/selection';
 import type { DrawOptions } from './render/style';
 
@@ -28,13 +28,19 @@ export class PlanView {
     return this.#painter.closest;
   }
 
-  draw(k: number, pane: Pane, scenario: Scenario, params: Params, lobes: FieldShapes, opt: DrawOptions, sel: Selection | null, overlays: readonly Overlay[]): void {
+  /** What the last frame drew, at which level of detail. */
+  get drawn(): Drawn | null {
+    return this.#painter.drawn;
+  }
+
+  /** `lod`: at the level of detail the screen allows (false: every drone at full detail). */
+  draw(k: number, pane: Pane, scenario: Scenario, params: Params, lobes: FieldShapes, opt: DrawOptions, sel: Selection | null, overlays: readonly Overlay[], lod = true): void {
     const c = this.canvas;
     const ctx = c.getContext('2d');
     if (!ctx) return;
     const dpr = c.width / Math.max(1, c.clientWidth);
     ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
-    this.#painter.draw(ctx, pane, scenario, this.camera, params, lobes, opt, sel);
+    this.#painter.draw(ctx, pane, scenario, this.camera, params, lobes, opt, sel, lod);
     for (const o of overlays) o(ctx, k, this.camera);
   }
 

@@ -10,9 +10,10 @@
 
 import { num, t as words } from '../i18n';
 import type { Pane, Trail } from '../model/sim';
-import type { Params, Scenario } from '../types';
+import { MAX_PAGE_DRONES, type Params, type Scenario } from '../types';
 import { batched, Spots } from './render/batch';
 import { Labels } from './render/labels';
+import { CROWD_SPACING_PX, DOT_RADIUS_PX, detailFor, spacingOf } from './render/lod';
 import { COLOURS, GROUND, OI, colourOf, font, type DrawOptions } from './render/style';
 import { addTrail, trailCap } from './render/trails';
 
@@ -49,6 +50,7 @@ export class SideView {
   #axis: Axis = { ox: 0, oy: 0, ux: 0, uy: 1 };
   /** The drones' places in the side view (CSS px) and which way they point (±1), reused. */
   readonly #spots = new Spots();
+  #far = new Uint8Array(0);
   #s0 = 0;
   #s1 = 1;
   #zTop = 60;
@@ -197,19 +199,25 @@ export class SideView {
     ctx.beginPath();
     ctx.rect(MARGIN.left, MARGIN.top - 4, width - MARGIN.left - MARGIN.right, height - MARGIN.top - MARGIN.bottom + 8);
     ctx.clip();
-    const faint = (i: number) => {
+    // Which drones are far from the plane, worked out once a frame.
+    if (this.#far.length < pane.n) this.#far = new Uint8Array(pane.n);
+    const far = this.#far;
+    for (let i = 0; i < pane.n; i++) {
       const a = this.#axis, dx = f.x(i) - a.ox, dy = f.y(i) - a.oy;
-      return Math.abs(dx * a.uy - dy * a.ux) > OFF_PLANE_M;
-    };
+      far[i] = Math.abs(dx * a.uy - dy * a.ux) > OFF_PLANE_M ? 1 : 0;
+    }
+    const faint = (i: number) => far[i] === 1;
+    // A crowd (as the plan's level of detail has it): the traces short and thin, the drones dots.
+    const crowd = opt.lod && (pane.n > MAX_PAGE_DRONES || spacingOf(width - MARGIN.left - MARGIN.right, height - MARGIN.top - MARGIN.bottom, pane.n) < CROWD_SPACING_PX);
     // Altitude traces up to now, by colour, near the plane (solid) and far from it (faint).
     const nearFar = (i: number) => 2 * colourOf(i) + (faint(i) ? 1 : 0);
     if (opt.trails) {
       const now = pane.tick;
       // Half the plan's points: the side view is a strip a hundred pixels high.
-      const cap = Math.max(2, Math.floor(trailCap(pane.n) / 2));
+      const cap = Math.max(2, Math.floor(trailCap(pane.n, crowd) / 2));
       let t: Trail = pane.trails[0]!;
       const sx = (j: number) => this.#px(this.#along(t.xs[j]!, t.ys[j]!)), sy = (j: number) => this.#py(t.zs[j]!);
-      ctx.lineWidth = 1.5 * lw;
+      ctx.lineWidth = (crowd ? 1 : 1.5) * lw;
       batched(
         ctx,
         pane.n,
@@ -295,11 +303,19 @@ export class SideView {
     }
     const { xs, ys, hs } = spots;
     const rx = Math.max(2, safety * hScale), ry = Math.max(2, safety * vScale);
+    // The level of detail as in the plan, from the strip's own sizes: a crowd is dots, and the
+    // clear spheres go once smaller than a few pixels (the violated ones always show).
+    let inView = 0;
+    for (let i = 0; i < pane.n; i++) if (live(i) && xs[i]! >= MARGIN.left && xs[i]! <= width - MARGIN.right) inView++;
+    const detail = opt.lod
+      ? detailFor({ spacingPx: spacingOf(width - MARGIN.left - MARGIN.right, height - MARGIN.top - MARGIN.bottom, inView), safetyPx: Math.min(rx, ry), fieldPx: 0, ringPx: 0, drones: pane.n, cap: MAX_PAGE_DRONES })
+      : null;
+    const dots = detail?.drone === 'dot';
     batched(
       ctx,
       pane.n,
       4,
-      (i) => (!live(i) ? -1 : (f.violating(i) ? 2 : 0) + (faint(i) ? 1 : 0)),
+      (i) => (!live(i) || (detail && !detail.safety && !f.violating(i)) ? -1 : (f.violating(i) ? 2 : 0) + (faint(i) ? 1 : 0)),
       (i) => {
         ctx.moveTo(xs[i]! + rx, ys[i]!);
         ctx.ellipse(xs[i]!, ys[i]!, rx, ry, 0, 0, 2 * Math.PI);
@@ -311,10 +327,35 @@ export class SideView {
         ctx.stroke();
       },
     );
-    // The icons one by one (as in the plan: faster so for Skia than one path of many parts).
+    // A crowd: a dot per drone, one path per colour, kind and faintness.
+    const r = DOT_RADIUS_PX * lw;
+    if (dots)
+      batched(
+        ctx,
+        pane.n,
+        4 * COLOURS.length,
+        (i) => (!live(i) ? -1 : 4 * colourOf(i) + (f.avoids(i) ? 0 : 2) + (faint(i) ? 1 : 0)),
+        (i) => {
+          ctx.moveTo(xs[i]! + r, ys[i]!);
+          ctx.arc(xs[i]!, ys[i]!, r, 0, 2 * Math.PI);
+        },
+        (first) => {
+          const colour = COLOURS[colourOf(first)]!;
+          ctx.globalAlpha = faint(first) ? 0.35 : 1;
+          ctx.fillStyle = f.avoids(first) ? colour : '#fff';
+          ctx.fill();
+          if (!f.avoids(first)) {
+            ctx.strokeStyle = colour;
+            ctx.lineWidth = lw;
+            ctx.stroke();
+          }
+        },
+      );
+    // Otherwise the icons one by one (as in the plan: faster so for Skia than one path of many
+    // parts).
     const size = 7 * lw;
     ctx.lineWidth = 1.5 * lw;
-    for (let i = 0; i < pane.n; i++) {
+    for (let i = 0; i < pane.n && !dots; i++) {
       if (!live(i)) continue;
       const x = xs[i]!, y = ys[i]!, dir = hs[i]!;
       const colour = COLOURS[colourOf(i)]!;

@@ -5,6 +5,7 @@
 import type { Scenario } from '../../types';
 import type { Camera } from '../camera';
 import { strokeByColour } from './batch';
+import { type Detail, FULL, routeShown } from './lod';
 import { GROUND, type DrawOptions } from './style';
 
 /** The background grid never has more lines than this per axis, whatever the zoom. */
@@ -41,26 +42,40 @@ function drawGrid(ctx: CanvasRenderingContext2D, view: Camera): void {
   ctx.stroke();
 }
 
-function drawRoutes(ctx: CanvasRenderingContext2D, scenario: Scenario, view: Camera, lw: number): void {
+/** Whether route `r` spans enough of the screen to be drawn. */
+function shown(r: readonly (readonly number[])[], view: Camera): boolean {
+  let x0 = Infinity, x1 = -Infinity, y0 = Infinity, y1 = -Infinity;
+  for (const p of r) {
+    x0 = Math.min(x0, p[0]!);
+    x1 = Math.max(x1, p[0]!);
+    y0 = Math.min(y0, p[1]!);
+    y1 = Math.max(y1, p[1]!);
+  }
+  return routeShown(Math.max(x1 - x0, y1 - y0) * view.scale);
+}
+
+function drawRoutes(ctx: CanvasRenderingContext2D, scenario: Scenario, view: Camera, lw: number, detail: Detail): void {
   const drones = scenario.drones;
   ctx.globalAlpha = 0.45;
   ctx.lineWidth = 1.2 * lw;
-  // The routes, dashed, and their waypoints, circles.
+  // The routes, dashed, and their waypoints, circles (in a crowd: solid, and no waypoints).
   strokeByColour(
     ctx,
     drones.length,
     (i) => {
       const r = drones[i]!.route;
+      if (!shown(r, view)) return;
       for (let k = 0; k < r.length; k++) {
         const p = r[k]!;
         if (k === 0) ctx.moveTo(view.sx(p[0]), view.sy(p[1]));
         else ctx.lineTo(view.sx(p[0]), view.sy(p[1]));
       }
     },
-    () => ctx.setLineDash([6, 5]),
+    () => ctx.setLineDash(detail.routeDash ? [6, 5] : []),
   );
   ctx.setLineDash([]);
-  strokeByColour(ctx, drones.length, (i) => {
+  if (detail.waypoints)
+    strokeByColour(ctx, drones.length, (i) => {
     const r = drones[i]!.route;
     for (let k = 1; k < r.length; k++) {
       const x = view.sx(r[k]![0]), y = view.sy(r[k]![1]);
@@ -71,11 +86,11 @@ function drawRoutes(ctx: CanvasRenderingContext2D, scenario: Scenario, view: Cam
   ctx.globalAlpha = 1;
 }
 
-function paint(ctx: CanvasRenderingContext2D, scenario: Scenario, view: Camera, opt: DrawOptions): void {
+function paint(ctx: CanvasRenderingContext2D, scenario: Scenario, view: Camera, opt: DrawOptions, detail: Detail): void {
   ctx.fillStyle = GROUND;
   ctx.fillRect(0, 0, view.width, view.height);
   drawGrid(ctx, view);
-  if (opt.routes) drawRoutes(ctx, scenario, view, opt.scale);
+  if (opt.routes) drawRoutes(ctx, scenario, view, opt.scale, detail);
 }
 
 /** One pane's background picture, painted again only when the view, the size, the options or
@@ -85,20 +100,20 @@ export class Background {
   #scenario: Scenario | null = null;
   readonly #canvas = document.createElement('canvas');
 
-  draw(ctx: CanvasRenderingContext2D, scenario: Scenario, view: Camera, opt: DrawOptions): void {
+  draw(ctx: CanvasRenderingContext2D, scenario: Scenario, view: Camera, opt: DrawOptions, detail: Detail = FULL): void {
     const W = view.width, H = view.height;
     const m = ctx.getTransform();
-    const key = `${view.cx} ${view.cy} ${view.scale} ${W} ${H} ${m.a} ${m.d} ${opt.scale} ${opt.routes}`;
+    const key = `${view.cx} ${view.cy} ${view.scale} ${W} ${H} ${m.a} ${m.d} ${opt.scale} ${opt.routes} ${detail.routeDash} ${detail.waypoints}`;
     const b = this.#canvas.getContext('2d', { alpha: false });
     if (!b) {
-      paint(ctx, scenario, view, opt);
+      paint(ctx, scenario, view, opt, detail);
       return;
     }
     if (this.#key !== key || this.#scenario !== scenario) {
       this.#canvas.width = Math.max(1, Math.round(W * m.a));
       this.#canvas.height = Math.max(1, Math.round(H * m.d));
       b.setTransform(m.a, 0, 0, m.d, 0, 0);
-      paint(b, scenario, view, opt);
+      paint(b, scenario, view, opt, detail);
       this.#key = key;
       this.#scenario = scenario;
     }

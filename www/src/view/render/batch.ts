@@ -9,6 +9,9 @@ import { COLOURS, colourOf } from './style';
  * canvas calls a frame instead of tens of thousands, so 1,000 drones still play smoothly. */
 export const PER_DRONE_MAX = 60;
 
+/** The groups of the drones being batched (reused: batches do not nest). */
+let groupOf = new Int32Array(0);
+
 /** Calls `add(i)` for every drone whose `group(i)` is g, in one path per g (from 0 to
  * `groups` - 1), then `paint(first)` with the group's first drone; -1 leaves a drone out. Up to
  * PER_DRONE_MAX drones each drone is a group of its own, painted in drone order. */
@@ -29,10 +32,14 @@ export function batched(
     }
     return;
   }
+  // Each drone's group worked out once, not once per group.
+  if (groupOf.length < n) groupOf = new Int32Array(n);
+  const of = groupOf;
+  for (let i = 0; i < n; i++) of[i] = group(i);
   for (let g = 0; g < groups; g++) {
     let first = -1;
     for (let i = 0; i < n; i++) {
-      if (group(i) !== g) continue;
+      if (of[i] !== g) continue;
       if (first < 0) {
         first = i;
         ctx.beginPath();

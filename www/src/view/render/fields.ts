@@ -5,6 +5,7 @@
 import { core } from '../../core';
 import type { Params } from '../../types';
 import { PER_DRONE_MAX, Spots } from './batch';
+import { type Detail, FULL } from './lod';
 import { ISO_LEVELS, LOBE_FILL, LOBE_FILL_LEVEL } from './style';
 
 const LOBE_LINE = 'rgba(170, 105, 0, 0.85)';
@@ -64,8 +65,8 @@ export function lobeShapes(p: Params, points = ISO_POINTS): FieldShapes {
 }
 
 /** The fields of drones `use(i)` among `spots` (px): the full-repulsion discs, the dashed
- * rings where the fields end and, for D-FFP, the lobes' iso-lines. `pxPerM` is the view's
- * scale. */
+ * rings where the fields end and, for D-FFP, the lobes' iso-lines, as far as `detail` allows.
+ * `pxPerM` is the view's scale. */
 export function drawFields(
   ctx: CanvasRenderingContext2D,
   spots: Spots,
@@ -75,6 +76,7 @@ export function drawFields(
   alpha: number,
   field: FieldShapes | null,
   lw: number,
+  detail: Detail = FULL,
 ): void {
   const { xs, ys, hs, n } = spots;
   const paths = field ? field.paths(pxPerM) : [];
@@ -100,7 +102,7 @@ export function drawFields(
     // The discs one by one: Skia fills many overlapping discs faster so than as one path
     // (whose winding it must work out), and the tints add up as they always did.
     ctx.fillStyle = field ? FIELD_FILL.dffp : FIELD_FILL.ffp;
-    for (let i = from; i < to; i++) {
+    for (let i = from; i < to && detail.discs; i++) {
       if (!use(i)) continue;
       ctx.beginPath();
       ctx.arc(xs[i]!, ys[i]!, frDist * pxPerM, 0, 2 * Math.PI);
@@ -109,30 +111,34 @@ export function drawFields(
     // The rings in one path; dashed up to PER_DRONE_MAX drones, beyond it solid and fainter
     // (dashing a thousand rings costs more than the rest of the fields together, and a crowd of
     // dashes reads as noise anyway).
-    ctx.strokeStyle = each ? FIELD_RING : FIELD_RING_CROWD;
-    if (each) ctx.setLineDash([4, 4]);
-    ctx.lineWidth = lw;
-    ctx.beginPath();
-    for (let i = from; i < to; i++) {
-      if (!use(i)) continue;
-      ctx.moveTo(xs[i]! + (frDist + alpha) * pxPerM, ys[i]!);
-      ctx.arc(xs[i]!, ys[i]!, (frDist + alpha) * pxPerM, 0, 2 * Math.PI);
+    if (detail.rings) {
+      const dashed = detail.ringDash;
+      ctx.strokeStyle = dashed ? FIELD_RING : FIELD_RING_CROWD;
+      if (dashed) ctx.setLineDash([4, 4]);
+      ctx.lineWidth = lw;
+      ctx.beginPath();
+      for (let i = from; i < to; i++) {
+        if (!use(i)) continue;
+        ctx.moveTo(xs[i]! + (frDist + alpha) * pxPerM, ys[i]!);
+        ctx.arc(xs[i]!, ys[i]!, (frDist + alpha) * pxPerM, 0, 2 * Math.PI);
+      }
+      ctx.stroke();
+      if (dashed) ctx.setLineDash([]);
     }
-    ctx.stroke();
-    ctx.setLineDash([]);
-    if (!field) continue;
+    if (!field || detail.lobes === 'none') continue;
     // The lobes, each level in one path (a fill one drone at a time would cost Skia less, but
     // a thousand setTransform calls cost the page more).
     field.levels.forEach((level, k) => {
       // In a crowd only the filled level is drawn: four nested lines round a thousand lobes a
       // few pixels wide are noise, and each costs as much as the fill.
-      if (!each && level !== LOBE_FILL_LEVEL) return;
+      if (detail.lobes !== 'all' && level !== LOBE_FILL_LEVEL) return;
       const all = new Path2D();
       for (let i = from; i < to; i++) if (use(i)) all.addPath(paths[k]!, place(i));
       if (level === LOBE_FILL_LEVEL) {
         ctx.fillStyle = LOBE_FILL;
         ctx.fill(all);
       }
+      if (detail.lobes === 'fill') return;
       ctx.strokeStyle = level > 0.2 ? LOBE_LINE : LOBE_RING;
       ctx.lineWidth = lw;
       ctx.stroke(all);

@@ -41,15 +41,15 @@ export function drawSafety(ctx: CanvasRenderingContext2D, px: number, py: number
   if (violating) safetyMark(ctx, px, py, r, lw);
 }
 
-/** Every airborne drone's circle in `spots`: the clear ones (one batch), then those another drone
- * is inside, each marked. */
-export function drawSafetyCircles(ctx: CanvasRenderingContext2D, f: FrameState, spots: Spots, r: number, lw: number): void {
+/** Every airborne drone's circle in `spots`: the clear ones (one batch; left out when `clear`
+ * is false), then those another drone is inside, each marked. */
+export function drawSafetyCircles(ctx: CanvasRenderingContext2D, f: FrameState, spots: Spots, r: number, lw: number, clear = true): void {
   const { xs, ys, n } = spots;
   batched(
     ctx,
     n,
     2,
-    (i) => (f.landed(i) ? -1 : f.violating(i) ? 1 : 0),
+    (i) => (f.landed(i) ? -1 : f.violating(i) ? 1 : clear ? 0 : -1),
     (i) => safetyPath(ctx, xs[i]!, ys[i]!, r),
     (first) => paintSafety(ctx, f.violating(first), lw),
   );

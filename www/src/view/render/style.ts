@@ -41,6 +41,9 @@ export interface DrawOptions {
   routes: boolean;
   /** Line widths and type are multiplied by this (projector mode draws larger). */
   scale: number;
+  /** Each thing at the detail its size on the screen allows (false, `?lod=off`: every drone at
+   * full detail, the renderer before the level of detail, for comparison). */
+  lod: boolean;
 }
 
 /** Levels drawn: three inside the lobe (above the 0.2 floor) and one omnidirectional ring. */

@@ -11,8 +11,13 @@ const TRAIL_MIN_PX = 1.5;
  * trail is drawn over its most recent points only (1,000 drones: the last 4 s). */
 export const TRAIL_DRAW_BUDGET = 40_000;
 
-/** Trail points drawn per drone in a pane of `n` drones (see TRAIL_DRAW_BUDGET). */
-export const trailCap = (n: number) => Math.max(2, Math.floor(TRAIL_DRAW_BUDGET / Math.max(1, n)));
+/** In a crowd (lod.ts) a quarter of the budget, drawn 1 px wide: each trail is a short tail
+ * a few pixels long, and a thousand of them cost the rasteriser more than the drones. */
+const CROWD_TRAIL_SHARE = 0.25;
+
+/** Trail points drawn per drone in a pane of `n` drones (see TRAIL_DRAW_BUDGET; `crowd`: a
+ * crowd's share of it). */
+export const trailCap = (n: number, crowd = false) => Math.max(2, Math.floor((TRAIL_DRAW_BUDGET * (crowd ? CROWD_TRAIL_SHARE : 1)) / Math.max(1, n)));
 
 /** Adds drone i's trail up to step `now` to the path: screen point k of at most `cap` recent
  * ones by `at(k)`, skipping points within TRAIL_MIN_PX of the last one kept; `last` closes it
@@ -42,14 +47,15 @@ export function addTrail(
   if (lastX !== null) ctx.lineTo(lastX, lastY);
 }
 
-/** The plan view's trails, each ending at its drone's place in `spots`. */
-export function drawTrails(ctx: CanvasRenderingContext2D, pane: Pane, view: Camera, spots: Spots, lw: number): void {
+/** The plan view's trails, each ending at its drone's place in `spots` (`crowd`: short and
+ * thin). */
+export function drawTrails(ctx: CanvasRenderingContext2D, pane: Pane, view: Camera, spots: Spots, lw: number, crowd = false): void {
   const f = pane.frame;
   const now = pane.tick;
-  const cap = trailCap(pane.n);
+  const cap = trailCap(pane.n, crowd);
   let t: Trail = pane.trails[0]!;
   const sx = (j: number) => view.sx(t.xs[j]!), sy = (j: number) => view.sy(t.ys[j]!);
-  ctx.lineWidth = 2 * lw;
+  ctx.lineWidth = (crowd ? 1 : 2) * lw;
   strokeByColour(ctx, pane.n, (i) => {
     t = pane.trails[i]!;
     addTrail(ctx, t, now, cap, sx, sy, f.landed(i) ? null : spots.xs[i]!, spots.ys[i]!);
