@@ -1,7 +1,7 @@
 import { test, expect } from '@playwright/test';
 import { open, planCanvas } from './helpers';
 import { COLOURS } from '../src/view/render/style';
-import { CROWD_SPACING_PX, detailFor, FULL, LABEL_SPACING_PX, RING_MIN_PX, routeShown, ROUTE_MIN_PX, spacingOf } from '../src/view/render/lod';
+import { CROWD_SAFETY_PX, CROWD_SPACING_PX, detailFor, FULL, LABEL_SPACING_PX, RING_MIN_PX, routeShown, ROUTE_MIN_PX, spacingOf } from '../src/view/render/lod';
 
 // The level of detail: what the panes draw of each thing at which size on the screen. First the
 // rule itself (a pure function of sizes in pixels), then the page at two zooms of the same crowd,
@@ -23,7 +23,10 @@ test('the level of detail, as a rule: full detail with room, a crowd of dots wit
   // Rings and circles go below a few pixels, whatever the spacing.
   expect(detailFor({ ...sizes, ringPx: RING_MIN_PX - 0.1 }).rings).toBe(false);
   expect(detailFor({ ...sizes, ringPx: RING_MIN_PX }).rings).toBe(true);
-  expect(detailFor({ ...sizes, safetyPx: RING_MIN_PX - 0.1 }).safety).toBe(false);
+  // The clear collision circles: with room at any size (as before); in a crowd once clear of the dots.
+  expect(detailFor({ ...sizes, safetyPx: 1 }).safety).toBe(true);
+  expect(detailFor({ ...sizes, spacingPx: 10, safetyPx: CROWD_SAFETY_PX - 0.1 }).safety).toBe(false);
+  expect(detailFor({ ...sizes, spacingPx: 10, safetyPx: CROWD_SAFETY_PX }).safety).toBe(true);
   // A field under a pixel and a half across: neither disc nor lobe.
   const tiny = detailFor({ ...sizes, fieldPx: 1 });
   expect([tiny.discs, tiny.lobes]).toEqual([false, 'none']);

@@ -124,6 +124,8 @@ async function main(): Promise<void> {
   const stamp = document.getElementById('build-version');
   if (stamp) stamp.textContent = api.version;
   startFrames(lab, clock, panes);
+  // One worker started with the page, so that the first dffp.run does not wait for its start.
+  pool.warm(1);
   const seed = fuzzSeed(location.search);
   if (seed !== null) fuzzer = new Fuzzer(seed, () => teach.help.closeAll());
   document.documentElement.dataset.ready = 'true';

@@ -52,7 +52,13 @@ export class Pool {
     return slot;
   }
 
-  /** Workers started so far (they start on first use). */
+  /** Starts up to `count` workers now, before any call: a worker's start (its script, the core
+   * instantiated from the compiled module) is then off the first call's time. */
+  warm(count: number): void {
+    while (this.#slots.length < Math.min(count, this.size)) this.#slots.push(this.#spawn());
+  }
+
+  /** Workers started so far (on first use, or by `warm`). */
   get started(): number {
     return this.#slots.length;
   }

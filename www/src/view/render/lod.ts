@@ -53,6 +53,9 @@ export const CROWD_SPACING_PX = 24;
 export const LABEL_SPACING_PX = 64;
 /** A ring or circle smaller than this radius is a smudge round the dot: not drawn. */
 export const RING_MIN_PX = 4;
+/** In a crowd the clear collision circles are drawn from this radius up (zoomed in on a crowd
+ * until the circles stand clear of the dots). */
+export const CROWD_SAFETY_PX = 8;
 /** A disc or lobe smaller than this radius is not drawn. */
 export const FILL_MIN_PX = 1.5;
 /** A route shorter than this on the screen is not drawn. */
@@ -87,7 +90,9 @@ export function detailFor(s: Sizes): Detail {
     discs: s.fieldPx >= FILL_MIN_PX && !over,
     rings: s.ringPx >= RING_MIN_PX && !crowd,
     ringDash: !crowd,
-    safety: s.safetyPx >= RING_MIN_PX && !crowd,
+    // With room, drawn at any size (never under 3 px, safety.ts), as before; in a crowd only
+    // once wider than a dot's surroundings.
+    safety: !crowd || s.safetyPx >= CROWD_SAFETY_PX,
     routeDash: !crowd,
     waypoints: !crowd,
     labels: !over && s.spacingPx >= LABEL_SPACING_PX,
