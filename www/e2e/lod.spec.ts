@@ -1,7 +1,7 @@
 import { test, expect } from '@playwright/test';
 import { open, planCanvas } from './helpers';
 import { COLOURS } from '../src/view/render/style';
-import { CROWD_SAFETY_PX, CROWD_SPACING_PX, detailFor, FULL, LABEL_SPACING_PX, RING_MIN_PX, routeShown, ROUTE_MIN_PX, spacingOf } from '../src/view/render/lod';
+import { CROWD_SAFETY_PX, CROWD_SPACING_PX, DASH_MIN_PX, LEVELS_MIN_PX, detailFor, FULL, LABEL_SPACING_PX, RING_MIN_PX, routeShown, ROUTE_MIN_PX, spacingOf } from '../src/view/render/lod';
 
 // The level of detail: what the panes draw of each thing at which size on the screen. First the
 // rule itself (a pure function of sizes in pixels), then the page at two zooms of the same crowd,
@@ -13,7 +13,7 @@ test('the level of detail, as a rule: full detail with room, a crowd of dots wit
   // Room for everything: what the renderer drew before.
   expect(detailFor(sizes)).toEqual(FULL);
   // A crowd: dots, the lobes' filled level alone, no rings, dashes, waypoints, labels or vectors.
-  const crowd = detailFor({ ...sizes, spacingPx: CROWD_SPACING_PX - 1, drones: 1000 });
+  const crowd = detailFor({ ...sizes, spacingPx: CROWD_SPACING_PX - 1, safetyPx: 5, drones: 1000 });
   expect(crowd).toEqual({ ...FULL, drone: 'dot', lobes: 'fill', rings: false, ringDash: false, safety: false, routeDash: false, waypoints: false, labels: false, vectors: false });
   // Just enough room for arrowheads, not for labels.
   const between = detailFor({ ...sizes, spacingPx: CROWD_SPACING_PX });
@@ -27,7 +27,10 @@ test('the level of detail, as a rule: full detail with room, a crowd of dots wit
   expect(detailFor({ ...sizes, safetyPx: 1 }).safety).toBe(true);
   expect(detailFor({ ...sizes, spacingPx: 10, safetyPx: CROWD_SAFETY_PX - 0.1 }).safety).toBe(false);
   expect(detailFor({ ...sizes, spacingPx: 10, safetyPx: CROWD_SAFETY_PX }).safety).toBe(true);
-  // A field under a pixel and a half across: neither disc nor lobe.
+  // A field a few pixels across: one lobe level, solid rings; under a pixel and a half, neither
+  // disc nor lobe.
+  const small = detailFor({ ...sizes, fieldPx: LEVELS_MIN_PX - 1, ringPx: DASH_MIN_PX - 1 });
+  expect([small.lobes, small.rings, small.ringDash, small.drone]).toEqual(['one', true, false, 'icon']);
   const tiny = detailFor({ ...sizes, fieldPx: 1 });
   expect([tiny.discs, tiny.lobes]).toEqual([false, 'none']);
   // Past the page's cap: the lowest detail even with room (zoomed in on 10,000).
@@ -86,6 +89,7 @@ test('1,000 drones: dots and one lobe level seen whole, arrowheads, every lobe l
   const near = (await drawn())[1]!;
   expect(near.inView).toBeLessThan(100);
   expect([near.drone, near.lobes, near.rings, near.ringDash, near.labels]).toEqual(['icon', 'all', true, true, true]);
+  expect(near.spacingPx).toBeGreaterThan(LABEL_SPACING_PX);
   // With the labels come their boxes, laid out clear of each other.
   const labels = await page.evaluate(() => window.dffp.lab.labelBoxes(1, 'plan'));
   expect(labels.filter((b: { kind: string }) => b.kind === 'label').length).toBeGreaterThan(0);
