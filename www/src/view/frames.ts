@@ -15,7 +15,7 @@ export function startFrames(model: LabModel, clock: Clock, panes: Panes): void {
       last = now;
       const t1 = performance.now();
       model.refreshReports(false);
-      panes.draw();
+      panes.frame();
       model.perf.add('drawMs', performance.now() - t1);
       model.perf.frame();
     } catch (e) {

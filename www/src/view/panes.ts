@@ -168,10 +168,36 @@ export class Panes extends Emitter<{ frame: [] }> {
     this.draw();
   }
 
+  /** What the panes showed when last painted: the frame loop paints them again only when it
+   * differs (a still picture, paused, costs no raster at all and leaves the cores to the
+   * workers). */
+  #painted = '';
+
+  /** Everything the panes' pictures depend on, as one string. */
+  #signature(): string {
+    const model = this.#model;
+    const lab = model.lab;
+    const o = this.#opt;
+    const cams = this.plans.map((v) => `${v.camera.cx} ${v.camera.cy} ${v.camera.scale} ${v.canvas.width}x${v.canvas.height}`).join(' ');
+    const sides = this.sides.map((v) => `${v.canvas.width}x${v.canvas.height}`).join(' ');
+    const ticks = lab.panes.map((p) => p.tick).join(' ');
+    return `${model.generation} ${model.paramsVersion} ${ticks} ${model.selected} ${model.inspectPane} ${model.follow} ${model.reference()} ${o.vectors}${o.fields}${o.trails}${o.routes} ${o.scale} ${o.lod} ${cams} ${sides} ${document.documentElement.lang} ${this.#overlays.length}`;
+  }
+
+  /** The frame loop's draw: the panes are painted again when what they show changed since
+   * (the run moved, a view, an option, the selection, the language), and the frame is counted
+   * and announced either way. */
+  frame(): void {
+    if (!this.#model.loaded) return;
+    if (this.#signature() !== this.#painted) this.draw();
+    else this.#counted();
+  }
+
   /** Draws every pane's plan and side view as the model is now. */
   draw(): void {
     const model = this.#model;
     if (!model.loaded) return;
+    this.#painted = this.#signature();
     const lab = model.lab;
     const i = model.selected;
     if (model.follow && i !== null) {
@@ -185,6 +211,10 @@ export class Panes extends Emitter<{ frame: [] }> {
       this.plans[k]?.draw(k, p, lab.scenario, model.params, this.#lobes, this.#opt, sel, this.#overlays, this.#opt.lod);
       this.sides[k]?.paint(p, lab.scenario, model.reference(), model.params, this.#opt);
     });
+    this.#counted();
+  }
+
+  #counted(): void {
     this.#drawn++;
     if (this.#firstAt === null) this.#firstAt = performance.now();
     this.emit('frame');
