@@ -31,7 +31,10 @@ const { url, close } = await serveDist();
 const browser = await launch();
 const page = await browser.newPage({ viewport: { width: VW, height: VH } });
 const ready = () => page.waitForFunction(() => document.documentElement.dataset.ready === 'true', null, { timeout: 120_000 });
-console.log(`headless Chromium ${browser.version()}, viewport ${VW}x${VH}, ${os.cpus().length} cores, ${SECONDS} s per row`);
+console.log(`headless Chromium ${browser.version()}, viewport ${VW}x${VH}, ${os.cpus().length} cores, load average ${os.loadavg()[0].toFixed(1)} at the start, ${SECONDS} s per row`);
+await page.goto(url);
+await ready();
+console.log(`first frame ${Math.round(await page.evaluate(() => window.dffp.lab.firstFrameAt()))} ms after navigation (CR90)`);
 
 /** One row: N drones, the renderer `lod` ('on' or 'off'). */
 async function measure(n, lod) {
@@ -164,7 +167,8 @@ if (!SKIP.has('probe')) {
       gl.vertexAttribDivisor(al, 1);
       gl.uniform2f(gl.getUniformLocation(prog, 'size'), W, H);
       const shift = gl.getUniformLocation(prog, 'shift');
-      out.webgl_renderer = gl.getParameter(gl.RENDERER);
+      const info = gl.getExtension('WEBGL_debug_renderer_info');
+      out.webgl_renderer = info ? gl.getParameter(info.UNMASKED_RENDERER_WEBGL) : gl.getParameter(gl.RENDERER);
       out[`webgl2_${n}`] = await time((k) => {
         // The positions change every frame, as the drones' do.
         gl.bufferSubData(gl.ARRAY_BUFFER, 0, at);

@@ -18,7 +18,7 @@ test('the level of detail, as a rule: full detail with room, a crowd of dots wit
   // Just enough room for arrowheads, not for labels.
   const between = detailFor({ ...sizes, spacingPx: CROWD_SPACING_PX });
   expect(between.drone).toBe('icon');
-  expect(between.labels).toBe(false);
+  expect([between.labels, between.lobes, between.ringDash, between.rings]).toEqual([false, 'one', false, true]);
   expect(detailFor({ ...sizes, spacingPx: LABEL_SPACING_PX }).labels).toBe(true);
   // Rings and circles go below a few pixels, whatever the spacing.
   expect(detailFor({ ...sizes, ringPx: RING_MIN_PX - 0.1 }).rings).toBe(false);

@@ -89,18 +89,21 @@ export const FULL: Detail = {
 export function detailFor(s: Sizes): Detail {
   const over = s.drones > s.cap;
   const crowd = over || s.spacingPx < CROWD_SPACING_PX;
+  // Room for words between the drones is room for the nested lobe levels and the rings' dashes
+  // too (a few hundred overlapping dashed rings are noise, and the dearest thing to raster).
+  const roomy = !over && s.spacingPx >= LABEL_SPACING_PX;
   return {
     drone: crowd ? 'dot' : 'icon',
-    lobes: s.fieldPx < FILL_MIN_PX || over ? 'none' : crowd ? 'fill' : s.fieldPx < LEVELS_MIN_PX ? 'one' : 'all',
+    lobes: s.fieldPx < FILL_MIN_PX || over ? 'none' : crowd ? 'fill' : s.fieldPx < LEVELS_MIN_PX || !roomy ? 'one' : 'all',
     discs: s.fieldPx >= FILL_MIN_PX && !over,
     rings: s.ringPx >= RING_MIN_PX && !crowd,
-    ringDash: !crowd && s.ringPx >= DASH_MIN_PX,
+    ringDash: roomy && s.ringPx >= DASH_MIN_PX,
     // With room, drawn at any size (never under 3 px, safety.ts), as before; in a crowd only
     // once wider than a dot's surroundings.
     safety: !crowd || s.safetyPx >= CROWD_SAFETY_PX,
     routeDash: !crowd,
     waypoints: !crowd,
-    labels: !over && s.spacingPx >= LABEL_SPACING_PX,
+    labels: roomy,
     vectors: !crowd,
   };
 }
