@@ -1,7 +1,7 @@
 import { test, expect } from '@playwright/test';
 import { open, planCanvas } from './helpers';
 import { COLOURS } from '../src/view/render/style';
-import { CROWD_SAFETY_PX, CROWD_SPACING_PX, DASH_MIN_PX, LEVELS_MIN_PX, detailFor, FULL, LABEL_SPACING_PX, RING_MIN_PX, routeShown, ROUTE_MIN_PX, spacingOf } from '../src/view/render/lod';
+import { CROWD_SAFETY_PX, CROWD_SPACING_PX, detailFor, FULL, LABEL_SPACING_PX, RING_MIN_PX, routeShown, ROUTE_MIN_PX, spacingOf } from '../src/view/render/lod';
 
 // The level of detail: what the panes draw of each thing at which size on the screen. First the
 // rule itself (a pure function of sizes in pixels), then the page at two zooms of the same crowd,
@@ -27,10 +27,7 @@ test('the level of detail, as a rule: full detail with room, a crowd of dots wit
   expect(detailFor({ ...sizes, safetyPx: 1 }).safety).toBe(true);
   expect(detailFor({ ...sizes, spacingPx: 10, safetyPx: CROWD_SAFETY_PX - 0.1 }).safety).toBe(false);
   expect(detailFor({ ...sizes, spacingPx: 10, safetyPx: CROWD_SAFETY_PX }).safety).toBe(true);
-  // A field a few pixels across: one lobe level, solid rings; under a pixel and a half, neither
-  // disc nor lobe.
-  const small = detailFor({ ...sizes, fieldPx: LEVELS_MIN_PX - 1, ringPx: DASH_MIN_PX - 1 });
-  expect([small.lobes, small.rings, small.ringDash, small.drone]).toEqual(['one', true, false, 'icon']);
+  // A field under a pixel and a half across: neither disc nor lobe.
   const tiny = detailFor({ ...sizes, fieldPx: 1 });
   expect([tiny.discs, tiny.lobes]).toEqual([false, 'none']);
   // Past the page's cap: the lowest detail even with room (zoomed in on 10,000).

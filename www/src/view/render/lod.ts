@@ -58,11 +58,6 @@ export const RING_MIN_PX = 4;
 export const CROWD_SAFETY_PX = 8;
 /** A disc or lobe smaller than this radius is not drawn. */
 export const FILL_MIN_PX = 1.5;
-/** The lobes' four nested levels need this much room (the full-repulsion radius): smaller,
- * they are one smudge, and the filled level with its line says the same. */
-export const LEVELS_MIN_PX = 12;
-/** A ring is dashed from this radius up (a few 4 px dashes round a small ring read as noise). */
-export const DASH_MIN_PX = 12;
 /** A route shorter than this on the screen is not drawn. */
 export const ROUTE_MIN_PX = 3;
 /** The dot's radius and the heading tick's length beyond it, CSS px (times the projector's
@@ -94,10 +89,10 @@ export function detailFor(s: Sizes): Detail {
   const roomy = !over && s.spacingPx >= LABEL_SPACING_PX;
   return {
     drone: crowd ? 'dot' : 'icon',
-    lobes: s.fieldPx < FILL_MIN_PX || over ? 'none' : crowd ? 'fill' : s.fieldPx < LEVELS_MIN_PX || !roomy ? 'one' : 'all',
+    lobes: s.fieldPx < FILL_MIN_PX || over ? 'none' : crowd ? 'fill' : !roomy ? 'one' : 'all',
     discs: s.fieldPx >= FILL_MIN_PX && !over,
     rings: s.ringPx >= RING_MIN_PX && !crowd,
-    ringDash: roomy && s.ringPx >= DASH_MIN_PX,
+    ringDash: roomy,
     // With room, drawn at any size (never under 3 px, safety.ts), as before; in a crowd only
     // once wider than a dot's surroundings.
     safety: !crowd || s.safetyPx >= CROWD_SAFETY_PX,
