@@ -25,6 +25,7 @@ use crate::scenario::kml::Placemark;
 use crate::scenario::random::Area;
 use crate::scenario::source::{from_json_file, from_kml_placemarks, resolve, ScenarioSource};
 use crate::scenario::Scenario;
+use crate::sim::field_map::FieldProbe;
 use crate::sim::timeline::Timeline;
 use crate::sim::{baseline, Baseline};
 use serde::de::DeserializeOwned;
@@ -462,6 +463,7 @@ pub fn trajectory_csv(request: JsValue, every_s: f64) -> Result<Vec<u8>, JsError
 pub struct Sim {
     run: Timeline,
     buf: Vec<f64>,
+    field: Vec<f32>,
 }
 
 fn tick_from(v: f64) -> Result<u64, JsError> {
@@ -500,6 +502,7 @@ impl Sim {
         let mut sim = Sim {
             run,
             buf: Vec::new(),
+            field: Vec::new(),
         };
         sim.refresh();
         Ok(sim)
@@ -561,6 +564,58 @@ impl Sim {
     #[wasm_bindgen(js_name = statePtr)]
     pub fn state_ptr(&self) -> *const f64 {
         self.buf.as_ptr()
+    }
+
+    /// Fills the field map's buffer (at [`Sim::field_ptr`], `nx` x `ny` f32, row j northward)
+    /// with |repulsion|, m/s, over the grid with west and south edges (x0, y0) m and cells of
+    /// `cell` m, for the test drone in the place of `drone` (none: one outside the scenario),
+    /// its `heading` (rad) and altitude `z` (m) when given (see `sim::field_map`). Returns the
+    /// altitude and heading used, `[z, heading]`.
+    #[wasm_bindgen(js_name = fieldMap)]
+    #[allow(clippy::too_many_arguments)]
+    pub fn field_map(
+        &mut self,
+        x0: f64,
+        y0: f64,
+        cell: f64,
+        nx: u32,
+        ny: u32,
+        drone: Option<u32>,
+        heading: Option<f64>,
+        z: Option<f64>,
+    ) -> Result<Vec<f64>, JsError> {
+        let probe = FieldProbe {
+            drone: drone.map(|i| i as usize),
+            heading,
+            z,
+        };
+        let made = self
+            .run
+            .world()
+            .field_map(
+                x0,
+                y0,
+                cell,
+                nx as usize,
+                ny as usize,
+                probe,
+                &mut self.field,
+            )
+            .map_err(js_err)?;
+        Ok(vec![made.z, made.heading])
+    }
+
+    /// Where the field map's buffer starts in WASM memory (bytes); valid until the next call
+    /// into the core.
+    #[wasm_bindgen(js_name = fieldPtr)]
+    pub fn field_ptr(&self) -> *const f32 {
+        self.field.as_ptr()
+    }
+
+    /// Cells in the field map's buffer.
+    #[wasm_bindgen(js_name = fieldLen)]
+    pub fn field_len(&self) -> usize {
+        self.field.len()
     }
 
     /// Numbers in the state buffer: `STATE.STRIDE` per drone.

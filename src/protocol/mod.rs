@@ -6,10 +6,12 @@
 //! - [`orca`]: horizontal ORCA, the velocity-obstacle reference.
 //! - `none`: attraction only, the baseline for the time overhead.
 //! - [`explain`]: one control step taken apart term by term, for the lab's step inspector.
+//! - [`field_map`]: the repulsion a test drone would feel over a grid, for the lab's field view.
 
 pub mod dffp;
 pub mod explain;
 pub mod ffp;
+pub mod field_map;
 pub mod orca;
 pub mod sdffp;
 

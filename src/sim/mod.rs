@@ -8,13 +8,15 @@
 //! One home per job: [`mission`] (the per-drone state machine), `neighbours` (which beacons a
 //! drone looks at), [`drag`] (the lab's hold and release), [`frame`] (the flat per-frame state
 //! the browser reads), [`report`] (the figures of a run), [`inspect`] (one drone's last control
-//! step taken apart), [`timeline`] (the run recorded: step back, scrub, key moments); `tracks`
+//! step taken apart), [`timeline`] (the run recorded: step back, scrub, key moments); [`field_map`] (the
+//! field a test drone would feel, over a grid); `tracks`
 //! (each neighbour tracked from its beacons) serves the protocols that read velocities; `ardusim` (the optional
 //! ArduSim-like model) is called at the points of a step where its effects act.
 
 mod ardusim;
 pub mod drag;
 mod field;
+pub mod field_map;
 pub mod frame;
 pub mod inspect;
 pub mod mission;
