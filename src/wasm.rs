@@ -570,7 +570,8 @@ impl Sim {
     /// with |repulsion|, m/s, over the grid with west and south edges (x0, y0) m and cells of
     /// `cell` m, for the test drone in the place of `drone` (none: one outside the scenario),
     /// its `heading` (rad) and altitude `z` (m) when given (see `sim::field_map`). Returns the
-    /// altitude and heading used, `[z, heading]`.
+    /// test drone and what it heard as a flat record (`FIELD_HEAD`, then `FIELD_ROW` per obstacle,
+    /// in the generated types): with a cell's centre, its `dffp step` input.
     #[wasm_bindgen(js_name = fieldMap)]
     #[allow(clippy::too_many_arguments)]
     pub fn field_map(
@@ -602,7 +603,7 @@ impl Sim {
                 &mut self.field,
             )
             .map_err(js_err)?;
-        Ok(vec![made.z, made.heading])
+        Ok(made.flat())
     }
 
     /// Where the field map's buffer starts in WASM memory (bytes); valid until the next call

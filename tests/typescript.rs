@@ -136,6 +136,18 @@ fn generated() -> String {
             dffp::sim::inspect::row::STRIDE,
         ),
         (
+            "FIELD_HEAD",
+            "The head of a field map's flat record, the test drone (src/sim/field_map.rs `head`); `FIELD_ROW.STRIDE` numbers per obstacle it heard follow.",
+            dffp::sim::field_map::head::FIELDS,
+            dffp::sim::field_map::head::STRIDE,
+        ),
+        (
+            "FIELD_ROW",
+            "One obstacle a field map's test drone heard (src/sim/field_map.rs `row`).",
+            dffp::sim::field_map::row::FIELDS,
+            dffp::sim::field_map::row::STRIDE,
+        ),
+        (
             "LAW",
             "The head of the law's curves' flat record (src/protocol/explain.rs `law_layout`); three curves of `N` samples follow: D-FFP's F(theta), FFP's and D-FFP's gamma(d).",
             dffp::protocol::explain::law_layout::FIELDS,

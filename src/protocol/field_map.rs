@@ -1,6 +1,6 @@
 //! The field map: the repulsion a test drone would feel at every point of a horizontal grid,
 //! from the obstacles it hears, worked out by the protocol's own control step
-//! ([`super::control_step`]) at each cell, so that the picture is the law the drones fly and
+//! (`protocol::control_step`) at each cell, so that the picture is the law the drones fly and
 //! not a copy of it.
 //!
 //! Each cell holds |repulsion| in m/s, the length of the velocity the protocol adds to the
@@ -138,7 +138,7 @@ pub fn field_law(protocol: Protocol) -> Result<Protocol> {
 }
 
 /// The repulsion the test drone would feel at `pos` from `obstacles`, m/s: the control step of
-/// `law` (FFP or D-FFP) from there, as a drone flying it would compute it.
+/// `law` (FFP or D-FFP) from there, as a drone flying it computes it.
 pub fn repulsion_at(
     law: Protocol,
     test: &TestDrone,
@@ -152,8 +152,8 @@ pub fn repulsion_at(
         index: test.index,
         limits: test.limits,
     };
-    // The waypoint's horizontal place does not enter the repulsion of either field; straight
-    // above or below the cell, the attraction the step also returns is simply not read.
+    // Neither field reads the waypoint's horizontal place; the attraction the step also returns
+    // (straight up or down here) is not read.
     let target = DVec3::new(pos.x, pos.y, test.target_z);
     control_step(law, &own, target, obstacles, &Motion::default(), p).repulsion
 }

@@ -25,13 +25,69 @@ pub struct FieldProbe {
     pub z: Option<f64>,
 }
 
-/// What a map was made with: the test drone's altitude (m) and heading (rad).
-#[derive(Debug, Clone, Copy, PartialEq)]
+/// What a map was made with: the test drone as it was placed at every cell and what it heard,
+/// enough to give `dffp step` the very step of any cell.
+#[derive(Debug, Clone, PartialEq)]
 pub struct FieldMade {
     /// Altitude, m.
     pub z: f64,
     /// Compass heading, rad.
     pub heading: f64,
+    /// Its waypoint's altitude, m.
+    pub target_z: f64,
+    /// D-FFP's virtual limits before the step.
+    pub limits: VirtualLimits,
+    /// The obstacles it heard, in sender order.
+    pub heard: Vec<Obstacle>,
+}
+
+/// The head of [`FieldMade::flat`]'s record; [`row::STRIDE`] numbers per obstacle heard follow.
+pub mod head {
+    crate::layout::layout! {
+        /// Numbers before the first obstacle row.
+        stride = 5;
+        /// The test drone's altitude (m).
+        Z = 0;
+        /// Its heading (rad).
+        HEADING = 1;
+        /// Its waypoint's altitude (m).
+        TARGET_Z = 2;
+        /// D-FFP's virtual floor before the step (m).
+        FLOOR = 3;
+        /// D-FFP's virtual ceiling before the step (m).
+        CEILING = 4;
+    }
+}
+
+/// One obstacle heard, in [`FieldMade::flat`]'s record.
+pub mod row {
+    crate::layout::layout! {
+        /// Numbers per obstacle.
+        stride = 4;
+        /// Beaconed position x, y, z (m).
+        POS = 0;
+        /// Beaconed heading (rad).
+        HEADING = 3;
+    }
+}
+
+impl FieldMade {
+    /// As one flat record for the browser: [`head`], then a [`row`] per obstacle.
+    pub fn flat(&self) -> Vec<f64> {
+        let head: [f64; head::STRIDE] = [
+            self.z,
+            self.heading,
+            self.target_z,
+            self.limits.floor,
+            self.limits.ceiling,
+        ];
+        let mut out = head.to_vec();
+        for o in &self.heard {
+            let r: [f64; row::STRIDE] = [o.pos.x, o.pos.y, o.pos.z, o.heading];
+            out.extend(r);
+        }
+        out
+    }
 }
 
 impl World {
@@ -109,6 +165,9 @@ impl World {
         Ok(FieldMade {
             z,
             heading: test.heading,
+            target_z: test.target_z,
+            limits: test.limits,
+            heard: obstacles,
         })
     }
 }
@@ -189,6 +248,8 @@ mod tests {
                     Some(_) => (me.limits, w.scenario.drones[0].route[me.waypoint][2]),
                     None => (VirtualLimits::initial(&w.params.dffp), made.z),
                 };
+                assert_eq!((made.limits, made.target_z), (limits, target_z));
+                assert_eq!(made.heard.len(), others.len());
                 let grid = FieldGrid::new(cx - 150.0, cy - 110.0, cell, nx, ny, made.z).unwrap();
                 let (mut sampled, mut strong) = (0, 0);
                 for k in (0..nx * ny).step_by(7) {

@@ -132,6 +132,13 @@ export function makeApi({ model, clock, panes, chart, strip, baselines, pool }: 
         return { cx: v.cx, cy: v.cy, scale: v.scale };
       },
       chartLegend: () => chart.legendText(),
+      /** Pane `k`'s field map as last drawn: its grid (m; cell (i, j) centred at x0 + (i + 1/2)
+       * cell, y0 + (j + 1/2) cell), its test drone and what it heard, and its values (m/s, cell
+       * j nx + i); null when the field view is off or the pane flies no field. */
+      fieldMap: (k: number) => {
+        const s = panes.plans[k]?.fieldMap;
+        return s ? { ...s, heard: structuredClone(s.heard), values: Array.from(s.values) } : null;
+      },
       /** Each pane's closest pair as last drawn: {distance, pair, inside} (inside: drawn red). */
       danger: () => panes.plans.map((v) => (v.closest ? { distance: v.closest.distance, pair: [v.closest.a, v.closest.b], inside: v.closest.inside } : null)),
       /** The run flown ahead: its last step, whether that is the run's end, and each pane's

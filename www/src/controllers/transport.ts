@@ -36,7 +36,7 @@ export function wireTransport(model: LabModel, clock: Clock, panes: Panes): void
   });
   byId('reset').addEventListener('click', () => model.reload());
   byId('ffwd').addEventListener('click', () => void clock.runToEnd());
-  for (const [id, key] of [['show-vectors', 'vectors'], ['show-fields', 'fields'], ['show-trails', 'trails']] as const) {
+  for (const [id, key] of [['show-vectors', 'vectors'], ['show-fields', 'fields'], ['show-trails', 'trails'], ['show-fieldmap', 'fieldMap']] as const) {
     const box = byId<HTMLInputElement>(id);
     panes.setOption(key, box.checked);
     box.addEventListener('change', () => panes.setOption(key, box.checked));

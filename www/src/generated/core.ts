@@ -2094,6 +2094,23 @@ export const INSPECT_ROW = {
   VEL_SIGMA: 29,
 } as const;
 
+/** The head of a field map's flat record, the test drone (src/sim/field_map.rs `head`); `FIELD_ROW.STRIDE` numbers per obstacle it heard follow. */
+export const FIELD_HEAD = {
+  STRIDE: 5,
+  Z: 0,
+  HEADING: 1,
+  TARGET_Z: 2,
+  FLOOR: 3,
+  CEILING: 4,
+} as const;
+
+/** One obstacle a field map's test drone heard (src/sim/field_map.rs `row`). */
+export const FIELD_ROW = {
+  STRIDE: 4,
+  POS: 0,
+  HEADING: 3,
+} as const;
+
 /** The head of the law's curves' flat record (src/protocol/explain.rs `law_layout`); three curves of `N` samples follow: D-FFP's F(theta), FFP's and D-FFP's gamma(d). */
 export const LAW = {
   STRIDE: 8,

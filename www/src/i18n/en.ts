@@ -252,6 +252,12 @@ export const en = {
   'err.randomSeed': 'random seed: must be a whole number from 0 to 2^53 - 1 (got "{got}")',
   // Plurals
   'drones': { one: '{n} drone', other: '{n} drones' },
+  // The field view
+  'show.fieldmap': 'field map',
+  'show.fieldmap.title': 'Shade each plan by the repulsion a test drone would feel there, worked out by the core with the protocol\'s own control step, with iso-lines (m)',
+  'fieldmap.unit': 'repulsion, m/s',
+  'fieldmap.by': 'felt by {drone} (its heading)',
+  'fieldmap.free': 'felt heading N at {z} m',
 } satisfies Record<string, Msg>;
 
 /** A message's key. */

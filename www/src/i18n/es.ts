@@ -237,6 +237,12 @@ export const es: Record<Key, Msg> = {
   'err.randomN': 'N aleatoria: debe ser un número entero de 1 a {max} (se recibió "{got}")',
   'err.randomSeed': 'semilla aleatoria: debe ser un número entero de 0 a 2^53 - 1 (se recibió "{got}")',
   'drones': { one: '{n} dron', many: '{n} de drones', other: '{n} drones' },
+  // The field view
+  'show.fieldmap': 'mapa del campo',
+  'show.fieldmap.title': 'Sombrea cada plano con la repulsión que sentiría allí un dron de prueba, calculada por el núcleo con el propio paso de control del protocolo, con isolíneas (m)',
+  'fieldmap.unit': 'repulsión, m/s',
+  'fieldmap.by': 'la que siente {drone} (con su rumbo)',
+  'fieldmap.free': 'con rumbo N a {z} m',
 };
 
 /** Las palabras del núcleo (descripciones de escenarios, nombres de parámetros) en español. */

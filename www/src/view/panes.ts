@@ -18,7 +18,7 @@ import { SideView } from './side-view';
 export class Panes extends Emitter<{ frame: [] }> {
   readonly plans: PlanView[];
   readonly sides: SideView[];
-  readonly #opt: DrawOptions = { vectors: false, fields: true, trails: true, routes: true, scale: 1 };
+  readonly #opt: DrawOptions = { vectors: false, fields: true, trails: true, routes: true, fieldMap: false, scale: 1 };
   /** The user zoomed or panned: a resize keeps their view instead of fitting again. */
   #userView = false;
   #lobes: FieldShapes;
@@ -70,8 +70,8 @@ export class Panes extends Emitter<{ frame: [] }> {
     return this.#firstAt;
   }
 
-  /** Shows or hides the vectors, the fields or the trails. */
-  setOption(key: 'vectors' | 'fields' | 'trails', on: boolean): void {
+  /** Shows or hides the vectors, the fields, the trails or the field map. */
+  setOption(key: 'vectors' | 'fields' | 'trails' | 'fieldMap', on: boolean): void {
     this.#opt[key] = on;
     this.draw();
   }

@@ -6,6 +6,7 @@ import type { Pane } from '../model/sim';
 import type { Params, Scenario } from '../types';
 import { Camera } from './camera';
 import type { FieldShapes } from './render/fields';
+import type { FieldMapShot } from './render/fieldmap';
 import { PlanPainter } from './render/plan';
 import type { Selection } from './render/selection';
 import type { DrawOptions } from './render/style';
@@ -22,6 +23,11 @@ export class PlanView {
   }
 
   constructor(readonly canvas: HTMLCanvasElement) {}
+
+  /** The field map as last drawn (null: off, or the pane flies no field). */
+  get fieldMap(): FieldMapShot | null {
+    return this.#painter.fieldMap.shot;
+  }
 
   /** The closest pair as last drawn, and whether it was drawn red (inside the collision distance). */
   get closest(): ClosestPair | null {

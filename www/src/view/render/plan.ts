@@ -12,6 +12,7 @@ import { PER_DRONE_MAX, Spots } from './batch';
 import { drawDanger, drawPairLine } from './danger';
 import { drawDrones } from './drones';
 import { drawFields, type FieldShapes } from './fields';
+import { FieldMapLayer } from './fieldmap';
 import { blockDrones, drawDroneLabels, drawScale, Labels } from './labels';
 import { drawSafetyCircles } from './safety';
 import { drawSelection, type Selection } from './selection';
@@ -24,6 +25,8 @@ import { drawVectors } from './vectors';
 export class PlanPainter {
   readonly #background = new Background();
   readonly #spots = new Spots();
+  /** The field view's layer, and the last map it drew (read by the tests). */
+  readonly fieldMap = new FieldMapLayer();
   /** The words and drones of the last frame, as laid out (read by the tests). */
   labels = new Labels();
   /** The closest pair as last drawn (null: fewer than two drones flying). */
@@ -45,6 +48,8 @@ export class PlanPainter {
     }
     // The field the pane's protocol flies (SD-FFP flies D-FFP's; ORCA and no avoidance have none).
     const key = FIELD_SECTION[pane.protocol];
+    if (opt.fieldMap && key !== null) this.fieldMap.draw(ctx, pane, view, params, sel?.drone ?? null, lw);
+    else this.fieldMap.shot = null;
     if (opt.fields && key !== null) {
       drawFields(ctx, spots, (i) => !f.landed(i) && f.avoids(i), view.scale, params[key].fr_dist, params[key].alpha, key === 'dffp' ? lobes : null, lw);
     }
@@ -55,6 +60,7 @@ export class PlanPainter {
     const labels = new Labels();
     this.labels = labels;
     drawScale(ctx, view, pane.sim.time(), lw, labels);
+    if (this.fieldMap.shot) this.fieldMap.drawLegend(ctx, view, scenario, lw, labels);
     this.closest = closestPair(f);
     const cd = params.metrics.collision_distance_m;
     if (this.closest) drawPairLine(ctx, this.closest, spots, cd, lw, labels);

@@ -39,6 +39,8 @@ export interface DrawOptions {
   fields: boolean;
   trails: boolean;
   routes: boolean;
+  /** The field view (render/fieldmap.ts): the plans shaded by the repulsion felt. */
+  fieldMap: boolean;
   /** Line widths and type are multiplied by this (projector mode draws larger). */
   scale: number;
 }
