@@ -53,6 +53,8 @@ test('the field map: the core values dffp step gives at every cell sampled, for 
   test.setTimeout(120_000);
   const problems = await open(page, './?scenario=CR90');
   await page.evaluate(() => window.dffp.lab.jump('lobe'));
+  // The key moment selects a drone: first a test drone outside the scenario.
+  await page.evaluate(() => window.dffp.lab.select(null));
   expect(await shotOf(page, 1)).toBeNull();
   // Off: the pixels to compare with.
   const off = await page.evaluate(() => window.dffp.lab.state());
@@ -104,5 +106,6 @@ test('the field map: the core values dffp step gives at every cell sampled, for 
   const ks = sample(sel, 61, 0.3 * sel.full, 40);
   const want = stepped(sel, 'dffp', ks);
   expect(ks.map((c) => sel.values[c]), 'selected').toEqual(want);
-  expect(problems).toEqual([]);
+  // Chromium's advice on the test's own pixel reads is not the page's.
+  expect(problems.filter((p) => !p.includes('willReadFrequently'))).toEqual([]);
 });

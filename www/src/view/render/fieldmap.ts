@@ -67,16 +67,15 @@ export class FieldMapLayer {
   shot: FieldMapShot | null = null;
 
   /** Has the core map pane `pane`'s field over `view` for drone `drone`'s place (null: a drone
-   * outside the scenario) and draws it, iso-lines included, under whatever comes next. */
-  draw(ctx: CanvasRenderingContext2D, pane: Pane, view: Camera, params: Params, drone: number | null, lw: number): void {
+   * outside the scenario), keeping a copy. Before reading the pane's frame: the call may grow
+   * the core's memory, which detaches every view into it. */
+  compute(pane: Pane, view: Camera, params: Params, drone: number | null): void {
     const nx = Math.ceil(view.width / FIELD_CELL_PX), ny = Math.ceil(view.height / FIELD_CELL_PX);
     const cell = FIELD_CELL_PX / view.scale;
     const x0 = view.wx(0), y0 = view.wy(ny * FIELD_CELL_PX);
     const head = pane.sim.fieldMap(x0, y0, cell, nx, ny, drone, null, null);
     const values = new Float32Array(wasmMemory().buffer, pane.sim.fieldPtr(), pane.sim.fieldLen());
     const full = params.control.repulsion_gain * params.control.max_speed;
-    this.#paint(ctx, values, nx, ny, full);
-    drawIsoLines(ctx, values, nx, ny, ISO_LEVELS.map((l) => l * full), lw);
     const heard = [];
     for (let k = FIELD_HEAD.STRIDE; k + FIELD_ROW.STRIDE <= head.length; k += FIELD_ROW.STRIDE) {
       const p = k + FIELD_ROW.POS;
@@ -91,6 +90,14 @@ export class FieldMapLayer {
       ceiling: head[FIELD_HEAD.CEILING]!,
       values: values.slice(),
     };
+  }
+
+  /** Draws the last map computed, iso-lines included, under whatever comes next. */
+  draw(ctx: CanvasRenderingContext2D, lw: number): void {
+    const s = this.shot;
+    if (!s) return;
+    this.#paint(ctx, s.values, s.nx, s.ny, s.full);
+    drawIsoLines(ctx, s.values, s.nx, s.ny, ISO_LEVELS.map((l) => l * s.full), lw);
   }
 
   #paint(ctx: CanvasRenderingContext2D, values: Float32Array, nx: number, ny: number, full: number): void {
@@ -123,7 +130,9 @@ export class FieldMapLayer {
     ctx.restore();
   }
 
-  /** The legend, top right: the ramp with the iso-lines' levels (m/s) and whose field it is. */
+  /** The legend: the ramp with the iso-lines' levels (m/s) and whose field it is, in the top
+   * corner the fixed words (the time, the selection's box) leave free, the right one first;
+   * with both taken, on the right under them. */
   drawLegend(ctx: CanvasRenderingContext2D, view: Camera, scenario: Scenario, lw: number, labels: Labels): void {
     const s = this.shot;
     if (!s) return;
@@ -132,7 +141,12 @@ export class FieldMapLayer {
     ctx.font = font(fs);
     const bw = Math.max(w, ctx.measureText(who).width, ctx.measureText(t('fieldmap.unit')).width) + 2 * pad;
     const bh = fs * 3 + barH + 4 * pad;
-    const x = view.width - bw - 10 * lw, y = 8 * lw;
+    const words = labels.boxes.filter((b) => b.kind === 'text');
+    const clear = (x: number, y: number) => !words.some((o) => x < o.x + o.w && o.x < x + bw && y < o.y + o.h && o.y < y + bh);
+    const right = view.width - bw - 10 * lw;
+    const corner = ([[right, 8 * lw], [8 * lw, 28 * lw]] as const).find(([x, y]) => clear(x, y));
+    const below = Math.max(8 * lw, ...words.filter((o) => o.x + o.w > right && o.y < view.height / 2).map((o) => o.y + o.h + 4 * lw));
+    const [x, y] = corner ?? [right, below];
     ctx.fillStyle = 'rgba(255, 255, 255, 0.88)';
     ctx.fillRect(x, y, bw, bh);
     ctx.strokeStyle = '#999';

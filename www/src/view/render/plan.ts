@@ -34,6 +34,10 @@ export class PlanPainter {
 
   /** `lobes`: D-FFP's iso-lines, drawn round the drones of a pane that flies D-FFP's field. */
   draw(ctx: CanvasRenderingContext2D, pane: Pane, scenario: Scenario, view: Camera, params: Params, lobes: FieldShapes, opt: DrawOptions, sel: Selection | null): void {
+    // The field map first: the core's call may move the memory the frame is read from.
+    const key = FIELD_SECTION[pane.protocol];
+    if (opt.fieldMap && key !== null) this.fieldMap.compute(pane, view, params, sel?.drone ?? null);
+    else this.fieldMap.shot = null;
     const f = pane.frame;
     const n = scenario.drones.length;
     const lw = opt.scale;
@@ -47,9 +51,7 @@ export class PlanPainter {
       spots.hs[i] = f.heading(i);
     }
     // The field the pane's protocol flies (SD-FFP flies D-FFP's; ORCA and no avoidance have none).
-    const key = FIELD_SECTION[pane.protocol];
-    if (opt.fieldMap && key !== null) this.fieldMap.draw(ctx, pane, view, params, sel?.drone ?? null, lw);
-    else this.fieldMap.shot = null;
+    this.fieldMap.draw(ctx, lw);
     if (opt.fields && key !== null) {
       drawFields(ctx, spots, (i) => !f.landed(i) && f.avoids(i), view.scale, params[key].fr_dist, params[key].alpha, key === 'dffp' ? lobes : null, lw);
     }
@@ -60,13 +62,13 @@ export class PlanPainter {
     const labels = new Labels();
     this.labels = labels;
     drawScale(ctx, view, pane.sim.time(), lw, labels);
-    if (this.fieldMap.shot) this.fieldMap.drawLegend(ctx, view, scenario, lw, labels);
     this.closest = closestPair(f);
     const cd = params.metrics.collision_distance_m;
     if (this.closest) drawPairLine(ctx, this.closest, spots, cd, lw, labels);
     const small = n > PER_DRONE_MAX;
     if (!small) blockDrones(labels, f, spots, 9 * lw);
     if (sel) drawSelection(ctx, f, view, sel, lw, spots, labels);
+    if (this.fieldMap.shot) this.fieldMap.drawLegend(ctx, view, scenario, lw, labels);
     drawDrones(ctx, f, spots, (small ? 6 : 10) * lw, lw);
     // Over the drones, so that one passing the corner does not hide it; before the labels,
     // which keep clear of it.
