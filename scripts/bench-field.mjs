@@ -2,7 +2,8 @@
 // playing at 1x, frames per second and drawing time per frame with the field map off and on,
 // over BENCH_SECONDS (5) after 1 s of warm-up; with SHOTS=DIR, a screenshot of each with the
 // field on. Needs `bash scripts/build.sh` first.
-// node scripts/bench-field.mjs [SCENARIO ...]   (default: the five, CR90 SD45 OD45 HO TO, and RING8)
+// node scripts/bench-field.mjs [SCENARIO ...]   (default: the five, CR90 SD45 OD45 HO TO, and RING8;
+// random:N for N random drones at seed 5)
 import { mkdir } from 'node:fs/promises';
 import { serveDist, launch } from './chromium.mjs';
 
@@ -15,11 +16,16 @@ if (SHOTS) await mkdir(SHOTS, { recursive: true });
 const { url, close } = await serveDist();
 const browser = await launch();
 const page = await browser.newPage({ viewport: { width: 1366, height: 768 } });
-await page.addInitScript(() => localStorage.setItem('dffp-intro-seen', '1'));
+// The field map's box is in the Advanced view.
+await page.addInitScript(() => {
+  localStorage.setItem('dffp-intro-seen', '1');
+  localStorage.setItem('dffp-advanced', '1');
+});
 for (const name of NAMES) {
   const row = { scenario: name };
   for (const on of [false, true]) {
-    await page.goto(`${url}?scenario=${name}&speed=1`);
+    const [scenario, drones] = name.split(':');
+    await page.goto(`${url}?scenario=${scenario}${drones ? `&drones=${drones}&seed=5` : ''}&speed=1`);
     await page.waitForFunction(() => document.documentElement.dataset.ready === 'true');
     if (on) await page.locator('#show-fieldmap').check();
     const r = await page.evaluate(async (seconds) => {
@@ -38,7 +44,7 @@ for (const name of NAMES) {
     row[`fps_${tag}`] = Number(r.fps.toFixed(1));
     row[`draw_ms_${tag}`] = Number(r.draw_ms.toFixed(2));
     if (on) row.cells_per_pane = r.cells;
-    if (on && SHOTS) await page.screenshot({ path: `${SHOTS}/field-${name}.png` });
+    if (on && SHOTS) await page.screenshot({ path: `${SHOTS}/field-${name.replace(':', '-')}.png` });
   }
   console.log(JSON.stringify(row));
 }
