@@ -6,6 +6,7 @@ type Shot = {
   z: number; heading: number; targetZ: number; floor: number; ceiling: number; full: number;
   heard: { pos: [number, number, number]; heading: number }[];
   values: number[];
+  legend: { x: number; y: number; w: number; h: number } | null;
 };
 
 const shotOf = (page: Page, k: number) => page.evaluate((k) => window.dffp.lab.fieldMap(k) as Shot | null, k);
@@ -108,4 +109,43 @@ test('the field map: the core values dffp step gives at every cell sampled, for 
   expect(ks.map((c) => sel.values[c]), 'selected').toEqual(want);
   // Chromium's advice on the test's own pixel reads is not the page's.
   expect(problems.filter((p) => !p.includes('willReadFrequently'))).toEqual([]);
+});
+
+interface Box {
+  x: number;
+  y: number;
+  w: number;
+  h: number;
+  kind: string;
+}
+const hit = (a: Box, b: Box) => a.x < b.x + b.w - 0.5 && b.x < a.x + a.w - 0.5 && a.y < b.y + b.h - 0.5 && b.y < a.y + a.h - 0.5;
+
+test('with the field map on, its legend covers no word and no label covers it, at the key moments of CR90 and RING8 (a drone selected) and with none', async ({ page }) => {
+  await open(page, './?scenario=CR90');
+  await page.locator('#show-fieldmap').check();
+  for (const name of ['CR90', 'RING8']) {
+    await page.evaluate((n) => window.dffp.lab.load(n), name);
+    const ids = await page.locator('#moments button').evaluateAll((bs) => bs.map((b) => (b as HTMLElement).dataset.moment!));
+    for (const [m, select] of ids.flatMap((m) => [[m, true], [m, false]] as const)) {
+      await page.evaluate((m) => window.dffp.lab.jump(m), m);
+      if (!select) await page.evaluate(() => window.dffp.lab.select(null));
+      await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+      for (const k of [0, 1]) {
+        const legend = (await shotOf(page, k))?.legend;
+        expect(legend, `${name} ${m} pane ${k}`).toBeTruthy();
+        const boxes = (await page.evaluate((k) => window.dffp.lab.labelBoxes(k, 'plan'), k)) as Box[];
+        // The legend is among the words laid out.
+        expect(boxes.some((b) => b.kind === 'text' && b.x === legend!.x && b.y === legend!.y && b.w === legend!.w && b.h === legend!.h)).toBe(true);
+        const out: string[] = [];
+        for (let i = 0; i < boxes.length; i++) {
+          for (let j = i + 1; j < boxes.length; j++) {
+            const a = boxes[i]!, b = boxes[j]!;
+            const words = a.kind !== 'drone' && b.kind !== 'drone';
+            if ((words || a.kind === 'label' || b.kind === 'label') && hit(a, b)) out.push(`${JSON.stringify(a)} × ${JSON.stringify(b)}`);
+          }
+        }
+        expect(out, `${name} ${m} selected ${select} pane ${k}`).toEqual([]);
+      }
+    }
+  }
 });

@@ -56,6 +56,8 @@ export interface FieldMapShot {
   heard: { pos: [number, number, number]; heading: number }[];
   /** The repulsion at full push, m/s: one obstacle in a lobe or a disc. */
   full: number;
+  /** Where the legend was drawn, CSS px (null: not yet). */
+  legend: { x: number; y: number; w: number; h: number } | null;
   values: Float32Array;
 }
 
@@ -82,7 +84,7 @@ export class FieldMapLayer {
       heard.push({ pos: [head[p]!, head[p + 1]!, head[p + 2]!] as [number, number, number], heading: head[k + FIELD_ROW.HEADING]! });
     }
     this.shot = {
-      x0, y0, cell, nx, ny, drone, heard, full,
+      x0, y0, cell, nx, ny, drone, heard, full, legend: null,
       z: head[FIELD_HEAD.Z]!,
       heading: head[FIELD_HEAD.HEADING]!,
       targetZ: head[FIELD_HEAD.TARGET_Z]!,
@@ -181,6 +183,7 @@ export class FieldMapLayer {
     ctx.textAlign = 'left';
     ctx.fillText(who, x + pad, y + bh - pad);
     labels.block(x, y, bw, bh);
+    s.legend = { x, y, w: bw, h: bh };
   }
 }
 
