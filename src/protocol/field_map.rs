@@ -15,7 +15,6 @@
 use super::{control_step, Motion, Obstacle, Ownship, Protocol, VirtualLimits};
 use crate::error::{finite, positive, Error, Result};
 use crate::params::Params;
-use crate::scenario::MAX_COORDINATE_M;
 use glam::DVec3;
 
 /// The most cells one map may have: 1024 x 1024, a screen at full resolution. A page at a
@@ -48,26 +47,18 @@ pub struct FieldGrid {
 }
 
 impl FieldGrid {
-    /// A grid, checked: finite corner and altitude within the scenarios' coordinates, a
-    /// positive cell, at least one cell and at most [`MAX_FIELD_CELLS`].
+    /// A grid, checked: a finite corner and altitude, a positive cell, a finite far corner, at
+    /// least one cell and at most [`MAX_FIELD_CELLS`].
     pub fn new(x0: f64, y0: f64, cell: f64, nx: usize, ny: usize, z: f64) -> Result<FieldGrid> {
-        for (name, v) in [("x0", x0), ("y0", y0), ("z", z)] {
-            if finite(name, v)?.abs() > MAX_COORDINATE_M {
-                return Err(Error::field(
-                    name,
-                    format!("must be within +-{MAX_COORDINATE_M} m (got {v})"),
-                ));
-            }
-        }
+        finite("x0", x0)?;
+        finite("y0", y0)?;
+        finite("z", z)?;
         positive("cell", cell)?;
-        let span = cell * nx.max(ny) as f64;
-        if span > 2.0 * MAX_COORDINATE_M {
+        let far = (x0 + cell * nx as f64, y0 + cell * ny as f64);
+        if !(far.0.is_finite() && far.1.is_finite()) {
             return Err(Error::field(
                 "cell",
-                format!(
-                    "the grid would span {span} m, more than {} m",
-                    2.0 * MAX_COORDINATE_M
-                ),
+                format!("{nx} x {ny} cells of {cell} m reach past any finite coordinate"),
             ));
         }
         if nx == 0 || ny == 0 {
@@ -265,7 +256,7 @@ mod tests {
     fn bad_grids_name_the_field() {
         let msg = |r: Result<FieldGrid>| r.unwrap_err().message().to_string();
         assert!(msg(FieldGrid::new(f64::NAN, 0.0, 1.0, 4, 4, 40.0)).starts_with("x0:"));
-        assert!(msg(FieldGrid::new(0.0, 2e7, 1.0, 4, 4, 40.0)).starts_with("y0:"));
+        assert!(msg(FieldGrid::new(0.0, f64::NEG_INFINITY, 1.0, 4, 4, 40.0)).starts_with("y0:"));
         assert!(msg(FieldGrid::new(0.0, 0.0, 0.0, 4, 4, 40.0)).starts_with("cell:"));
         assert!(msg(FieldGrid::new(0.0, 0.0, 1e308, 4, 4, 40.0)).starts_with("cell:"));
         assert!(msg(FieldGrid::new(0.0, 0.0, 1.0, 0, 4, 40.0)).starts_with("nx:"));

@@ -12,6 +12,7 @@ use super::World;
 use crate::error::{Error, Result};
 use crate::protocol::field_map::{field_law, fill, FieldGrid, TestDrone};
 use crate::protocol::{Obstacle, VirtualLimits};
+use crate::scenario::MAX_COORDINATE_M;
 
 /// Who the test drone is, and what of it is set by hand.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
@@ -160,6 +161,14 @@ impl World {
         if probe.drone.is_none() {
             test.target_z = z;
         }
+        for (name, v) in [("x0", x0), ("y0", y0), ("z", z)] {
+            if v.abs() > MAX_COORDINATE_M {
+                return Err(Error::field(
+                    name,
+                    format!("must be within +-{MAX_COORDINATE_M} m (got {v})"),
+                ));
+            }
+        }
         let grid = FieldGrid::new(x0, y0, cell, nx, ny, z)?;
         fill(law, &test, &obstacles, &grid, &self.params, out);
         Ok(FieldMade {
@@ -304,6 +313,13 @@ mod tests {
             .field_map(0.0, 0.0, 5.0, 4, 4, probe, &mut out)
             .unwrap_err();
         assert_eq!(e.message(), "drone: no drone 7 (the scenario has 2)");
+        let e = w
+            .field_map(2e7, 0.0, 5.0, 4, 4, FieldProbe::default(), &mut out)
+            .unwrap_err();
+        assert_eq!(
+            e.message(),
+            "x0: must be within +-10000000 m (got 20000000)"
+        );
         let probe = FieldProbe {
             heading: Some(f64::NAN),
             ..FieldProbe::default()
