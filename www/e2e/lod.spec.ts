@@ -53,7 +53,7 @@ test('1,000 drones: dots and one lobe level seen whole, arrowheads, every lobe l
   }
   // The D-FFP pane fills its lobes at one level; the layers keep their order.
   expect(whole[1]!.lobes).toBe('fill');
-  expect(whole[1]!.order).toEqual(['background', 'fields', 'trails', 'safety', 'vectors', 'scale', 'selection', 'drones', 'danger', 'labels']);
+  expect(whole[1]!.order).toEqual(['background', 'fieldmap', 'fields', 'trails', 'safety', 'vectors', 'scale', 'selection', 'fieldmap-legend', 'drones', 'danger', 'labels']);
   // Every dot in its colour (filled if it avoids, white if not) at its drone's place.
   const own = await page.evaluate(
     ({ sel, colours }) => {

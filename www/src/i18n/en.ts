@@ -254,6 +254,12 @@ export const en = {
   'drones': { one: '{n} drone', other: '{n} drones' },
   // A crowd past the page's cap (view/panes.ts)
   'crowd.over': '{n} drones: more than the {max} this page flies live. Drawn at the lowest detail (a dot per drone, no fields or labels); it may play slower than real time.',
+  // The field view
+  'show.fieldmap': 'field map',
+  'show.fieldmap.title': 'Shade each plan by the repulsion a test drone would feel there, worked out by the core with the protocol\'s own control step, with iso-lines (m)',
+  'fieldmap.unit': 'repulsion, m/s',
+  'fieldmap.by': 'felt by {drone} (its heading)',
+  'fieldmap.free': 'felt heading N at {z} m',
 } satisfies Record<string, Msg>;
 
 /** A message's key. */

@@ -20,7 +20,7 @@ import { MAX_PAGE_DRONES } from '../types';
 export class Panes extends Emitter<{ frame: [] }> {
   readonly plans: PlanView[];
   readonly sides: SideView[];
-  readonly #opt: DrawOptions = { vectors: false, fields: true, trails: true, routes: true, scale: 1, lod: new URLSearchParams(location.search).get('lod') !== 'off' };
+  readonly #opt: DrawOptions = { vectors: false, fields: true, trails: true, routes: true, fieldMap: false, scale: 1, lod: new URLSearchParams(location.search).get('lod') !== 'off' };
   /** The user zoomed or panned: a resize keeps their view instead of fitting again. */
   #userView = false;
   #lobes: FieldShapes;
@@ -76,8 +76,8 @@ export class Panes extends Emitter<{ frame: [] }> {
     return this.#firstAt;
   }
 
-  /** Shows or hides the vectors, the fields or the trails. */
-  setOption(key: 'vectors' | 'fields' | 'trails', on: boolean): void {
+  /** Shows or hides the vectors, the fields, the trails or the field map. */
+  setOption(key: 'vectors' | 'fields' | 'trails' | 'fieldMap', on: boolean): void {
     this.#opt[key] = on;
     this.draw();
   }
@@ -181,7 +181,7 @@ export class Panes extends Emitter<{ frame: [] }> {
     const cams = this.plans.map((v) => `${v.camera.cx} ${v.camera.cy} ${v.camera.scale} ${v.canvas.width}x${v.canvas.height}`).join(' ');
     const sides = this.sides.map((v) => `${v.canvas.width}x${v.canvas.height}`).join(' ');
     const ticks = lab.panes.map((p) => p.tick).join(' ');
-    return `${model.generation} ${model.paramsVersion} ${ticks} ${model.selected} ${model.inspectPane} ${model.follow} ${model.reference()} ${o.vectors}${o.fields}${o.trails}${o.routes} ${o.scale} ${o.lod} ${cams} ${sides} ${document.documentElement.lang} ${this.#overlays.length}`;
+    return `${model.generation} ${model.paramsVersion} ${ticks} ${model.selected} ${model.inspectPane} ${model.follow} ${model.reference()} ${o.vectors}${o.fields}${o.trails}${o.routes}${o.fieldMap} ${o.scale} ${o.lod} ${cams} ${sides} ${document.documentElement.lang} ${this.#overlays.length}`;
   }
 
   /** The frame loop's draw: the panes are painted again when what they show changed since

@@ -13,6 +13,7 @@ import { PER_DRONE_MAX, Spots } from './batch';
 import { drawDanger, drawPairLine } from './danger';
 import { drawDots, drawDrones } from './drones';
 import { drawField, drawFields, type FieldShapes } from './fields';
+import { FieldMapLayer } from './fieldmap';
 import { blockDrones, drawDroneLabels, drawScale, Labels } from './labels';
 import { type Detail, detailFor, FULL, spacingOf } from './lod';
 import { drawSafetyCircles } from './safety';
@@ -39,6 +40,8 @@ export interface PlanFrame {
   closest: ClosestPair | null;
   /** Line widths and type scale (projector mode). */
   lw: number;
+  /** The field view's map, computed for this frame (shot null when off). */
+  fieldMap: FieldMapLayer;
 }
 
 /** One layer of the plan: its name (the debug read-out lists the layers drawn) and its drawing. */
@@ -79,6 +82,7 @@ function drawPaneDrones(p: PlanFrame): void {
 export const PLAN_LAYERS: readonly PlanLayer[] = [
   // The background (ground, grid, routes and waypoints) is its own cached picture: drawn by
   // PlanPainter before these.
+  { name: 'fieldmap', draw: (p) => p.fieldMap.draw(p.ctx, p.lw) },
   { name: 'fields', draw: drawPaneFields },
   { name: 'trails', draw: (p) => p.opt.trails && drawTrails(p.ctx, p.pane, p.view, p.spots, p.lw, p.detail.drone === 'dot') },
   { name: 'safety', draw: (p) => drawSafetyCircles(p.ctx, p.pane.frame, p.spots, p.params.metrics.collision_distance_m * p.view.scale, p.lw, p.detail.safety) },
@@ -93,6 +97,7 @@ export const PLAN_LAYERS: readonly PlanLayer[] = [
     },
   },
   { name: 'selection', draw: (p) => p.sel && drawSelection(p.ctx, p.pane.frame, p.view, p.sel, p.lw, p.spots, p.labels) },
+  { name: 'fieldmap-legend', draw: (p) => p.fieldMap.shot && p.fieldMap.drawLegend(p.ctx, p.view, p.scenario, p.lw, p.labels) },
   { name: 'drones', draw: drawPaneDrones },
   // Over the drones, so that one passing the corner does not hide it; before the labels,
   // which keep clear of it.
@@ -122,6 +127,8 @@ export function fullDetail(n: number): Detail {
 export class PlanPainter {
   readonly #background = new Background();
   readonly #spots = new Spots();
+  /** The field view's layer, and the last map it drew (read by the tests). */
+  readonly fieldMap = new FieldMapLayer();
   /** The words and drones of the last frame, as laid out (read by the tests). */
   labels = new Labels();
   /** The closest pair as last drawn (null: fewer than two drones flying). */
@@ -131,6 +138,10 @@ export class PlanPainter {
   /** `lobes`: D-FFP's iso-lines, drawn round the drones of a pane that flies D-FFP's field;
    * `lod`: at the level of detail (false: every drone at full detail). */
   draw(ctx: CanvasRenderingContext2D, pane: Pane, scenario: Scenario, view: Camera, params: Params, lobes: FieldShapes, opt: DrawOptions, sel: Selection | null, lod = true): void {
+    // The field map first: the core's call may move the memory the frame is read from.
+    const key = FIELD_SECTION[pane.protocol];
+    if (opt.fieldMap && key !== null) this.fieldMap.compute(pane, view, params, sel?.drone ?? null);
+    else this.fieldMap.shot = null;
     const f = pane.frame;
     const n = scenario.drones.length;
     const lw = opt.scale;
@@ -145,7 +156,6 @@ export class PlanPainter {
       spots.hs[i] = f.heading(i);
       if (x >= 0 && y >= 0 && x <= view.width && y <= view.height && !f.landed(i)) inView++;
     }
-    const key = FIELD_SECTION[pane.protocol];
     const field = params[key ?? 'ffp'];
     const spacingPx = spacingOf(view.width, view.height, inView);
     const detail = lod
@@ -162,7 +172,7 @@ export class PlanPainter {
     const labels = new Labels();
     this.labels = labels;
     this.closest = closestPair(f);
-    const frame: PlanFrame = { ctx, pane, scenario, view, params, lobes, opt, sel, spots, detail, labels, closest: this.closest, lw };
+    const frame: PlanFrame = { ctx, pane, scenario, view, params, lobes, opt, sel, spots, detail, labels, closest: this.closest, lw, fieldMap: this.fieldMap };
     for (const layer of PLAN_LAYERS) layer.draw(frame);
     this.drawn = { ...detail, spacingPx, inView, order: ['background', ...PLAN_LAYERS.map((l) => l.name)] };
   }
