@@ -7,10 +7,12 @@
 //! - [`sequencing`]: SD-FFP's first-come-first-served rule at shared waypoints and ends.
 //! - `none`: attraction only, the baseline for the time overhead.
 //! - [`explain`]: one control step taken apart term by term, for the lab's step inspector.
+//! - [`field_map`]: the repulsion a test drone would feel over a grid, for the lab's field view.
 
 pub mod dffp;
 pub mod explain;
 pub mod ffp;
+pub mod field_map;
 pub mod orca;
 pub mod sdffp;
 pub mod sequencing;

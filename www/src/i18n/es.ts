@@ -237,6 +237,14 @@ export const es: Record<Key, Msg> = {
   'err.randomN': 'N aleatoria: debe ser un número entero de 1 a {max} (se recibió "{got}")',
   'err.randomSeed': 'semilla aleatoria: debe ser un número entero de 0 a 2^53 - 1 (se recibió "{got}")',
   'drones': { one: '{n} dron', many: '{n} de drones', other: '{n} drones' },
+  // Una multitud por encima del límite de la página (view/panes.ts)
+  'crowd.over': '{n} drones: más de los {max} que esta página vuela en directo. Se dibujan con el menor detalle (un punto por dron, sin campos ni etiquetas); puede ir más lento que el tiempo real.',
+  // The field view
+  'show.fieldmap': 'mapa del campo',
+  'show.fieldmap.title': 'Sombrea cada plano con la repulsión que sentiría allí un dron de prueba, calculada por el núcleo con el propio paso de control del protocolo, con isolíneas (m)',
+  'fieldmap.unit': 'repulsión, m/s',
+  'fieldmap.by': 'la que siente {drone} (con su rumbo)',
+  'fieldmap.free': 'con rumbo N a {z} m',
 };
 
 /** Las palabras del núcleo (descripciones de escenarios, nombres de parámetros) en español. */

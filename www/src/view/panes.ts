@@ -5,6 +5,7 @@
 // draws them every frame, and each drawn frame is a 'frame' event for the parts that follow the
 // run on the screen.
 
+import { t } from '../i18n';
 import { Emitter } from '../model/events';
 import type { LabModel } from '../model/lab';
 import { getParam } from '../model/params';
@@ -14,11 +15,12 @@ import { type Overlay, PlanView } from './plan-view';
 import { type FieldShapes, lobeShapes } from './render/fields';
 import type { DrawOptions } from './render/style';
 import { SideView } from './side-view';
+import { MAX_PAGE_DRONES } from '../types';
 
 export class Panes extends Emitter<{ frame: [] }> {
   readonly plans: PlanView[];
   readonly sides: SideView[];
-  readonly #opt: DrawOptions = { vectors: false, fields: true, trails: true, routes: true, scale: 1 };
+  readonly #opt: DrawOptions = { vectors: false, fields: true, trails: true, routes: true, fieldMap: false, scale: 1, lod: new URLSearchParams(location.search).get('lod') !== 'off' };
   /** The user zoomed or panned: a resize keeps their view instead of fitting again. */
   #userView = false;
   #lobes: FieldShapes;
@@ -46,6 +48,10 @@ export class Panes extends Emitter<{ frame: [] }> {
     model.on('loaded', () => {
       const lab = model.lab;
       byId('description').textContent = scenarioText(lab.scenario.name, lab.scenario.description);
+      // Past the page's cap the crowd still flies, drawn at the lowest detail: the page says so.
+      const warn = byId('crowd-warning');
+      warn.hidden = lab.n <= MAX_PAGE_DRONES;
+      warn.textContent = warn.hidden ? '' : t('crowd.over', { n: lab.n, max: MAX_PAGE_DRONES });
       lab.panes.forEach((p, k) => {
         const h = document.getElementById(`pane-title-${k}`);
         if (h) h.textContent = title(p.protocol);
@@ -70,8 +76,8 @@ export class Panes extends Emitter<{ frame: [] }> {
     return this.#firstAt;
   }
 
-  /** Shows or hides the vectors, the fields or the trails. */
-  setOption(key: 'vectors' | 'fields' | 'trails', on: boolean): void {
+  /** Shows or hides the vectors, the fields, the trails or the field map. */
+  setOption(key: 'vectors' | 'fields' | 'trails' | 'fieldMap', on: boolean): void {
     this.#opt[key] = on;
     this.draw();
   }
@@ -162,10 +168,36 @@ export class Panes extends Emitter<{ frame: [] }> {
     this.draw();
   }
 
+  /** What the panes showed when last painted: the frame loop paints them again only when it
+   * differs (a still picture, paused, costs no raster at all and leaves the cores to the
+   * workers). */
+  #painted = '';
+
+  /** Everything the panes' pictures depend on, as one string. */
+  #signature(): string {
+    const model = this.#model;
+    const lab = model.lab;
+    const o = this.#opt;
+    const cams = this.plans.map((v) => `${v.camera.cx} ${v.camera.cy} ${v.camera.scale} ${v.canvas.width}x${v.canvas.height}`).join(' ');
+    const sides = this.sides.map((v) => `${v.canvas.width}x${v.canvas.height}`).join(' ');
+    const ticks = lab.panes.map((p) => p.tick).join(' ');
+    return `${model.generation} ${model.paramsVersion} ${ticks} ${model.selected} ${model.inspectPane} ${model.follow} ${model.reference()} ${o.vectors}${o.fields}${o.trails}${o.routes}${o.fieldMap} ${o.scale} ${o.lod} ${cams} ${sides} ${document.documentElement.lang} ${this.#overlays.length}`;
+  }
+
+  /** The frame loop's draw: the panes are painted again when what they show changed since
+   * (the run moved, a view, an option, the selection, the language), and the frame is counted
+   * and announced either way. */
+  frame(): void {
+    if (!this.#model.loaded) return;
+    if (this.#signature() !== this.#painted) this.draw();
+    else this.#counted();
+  }
+
   /** Draws every pane's plan and side view as the model is now. */
   draw(): void {
     const model = this.#model;
     if (!model.loaded) return;
+    this.#painted = this.#signature();
     const lab = model.lab;
     const i = model.selected;
     if (model.follow && i !== null) {
@@ -176,9 +208,13 @@ export class Panes extends Emitter<{ frame: [] }> {
     const ins = model.inspections();
     lab.panes.forEach((p, k) => {
       const sel = i === null ? null : { drone: i, inspection: ins[k] ?? null };
-      this.plans[k]?.draw(k, p, lab.scenario, model.params, this.#lobes, this.#opt, sel, this.#overlays);
+      this.plans[k]?.draw(k, p, lab.scenario, model.params, this.#lobes, this.#opt, sel, this.#overlays, this.#opt.lod);
       this.sides[k]?.paint(p, lab.scenario, model.reference(), model.params, this.#opt);
     });
+    this.#counted();
+  }
+
+  #counted(): void {
     this.#drawn++;
     if (this.#firstAt === null) this.#firstAt = performance.now();
     this.emit('frame');

@@ -39,8 +39,13 @@ export interface DrawOptions {
   fields: boolean;
   trails: boolean;
   routes: boolean;
+  /** The field view (render/fieldmap.ts): the plans shaded by the repulsion felt. */
+  fieldMap: boolean;
   /** Line widths and type are multiplied by this (projector mode draws larger). */
   scale: number;
+  /** Each thing at the detail its size on the screen allows (false, `?lod=off`: every drone at
+   * full detail, the renderer before the level of detail, for comparison). */
+  lod: boolean;
 }
 
 /** Levels drawn: three inside the lobe (above the 0.2 floor) and one omnidirectional ring. */
