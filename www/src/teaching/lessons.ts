@@ -486,7 +486,7 @@ export class Lessons {
       box.append(el('p', {}, UI.answered(given)));
       const play = el('button', { type: 'button', class: 'lesson-play' }, UI.play);
       play.addEventListener('click', () => this.play());
-      const skip = el('button', { type: 'button' }, UI.skip);
+      const skip = el('button', { type: 'button', class: 'lesson-skip' }, UI.skip);
       skip.addEventListener('click', () => void this.skip());
       box.append(el('div', { class: 'row' }, play, skip));
       return;
