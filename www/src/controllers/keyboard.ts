@@ -4,9 +4,11 @@
 // the arrow keys move it in both panes as a pointer would (held while the key is down, released
 // with it), Page Up and Page Down lift and lower it.
 
+import { num, t } from '../i18n';
 import type { Clock } from '../model/clock';
 import type { LabModel } from '../model/lab';
 import type { Inspector } from '../teaching/inspector';
+import type { Params } from '../types';
 import { byId, el } from '../view/dom';
 import type { Panes } from '../view/panes';
 
@@ -22,25 +24,30 @@ const KEY_ZOOM = 1.25;
 const KEY_PAN_PX = 40;
 
 /** What the keys do, [keys, what they do], for the help dialog (the handler below is the one
- * place that does it). */
-const SHORTCUTS: [string, string][] = [
-  ['Space', 'play / pause'],
-  ['→', 'one control period forward (0.2 s)'],
-  ['←', 'one control period back'],
-  ['r', 'reset to t = 0'],
-  ['1 – 6', 'the scenarios CR90, SD45, OD45, HO, TO, 3D'],
-  ['+ / −', 'faster / slower'],
-  ['i', 'open or close the step inspector'],
-  ['f', 'fit the view to the scenario'],
-  ['[ / ]', 'zoom out / in (also the mouse wheel or a pinch)'],
-  ['Shift + arrows', 'pan (also a drag on empty ground)'],
-  ['p', 'show or hide the page speed (frame, step and drawing time)'],
-  ['?', 'this help'],
-  ['Tab', 'to a drone in a pane (or a number key 1 – 9 while a pane has the focus)'],
-  ['arrows', 'on a drone: move it, in both panes (Shift: 1 m steps)'],
-  ['Page Up / Down', 'on a drone: lift / lower it'],
-  ['Escape', 'close a dialog; stop inspecting'],
-];
+ * place that does it), with the control period in force and the scenario keys' names. */
+function shortcuts(p: Params): [string, string][] {
+  const names = Array.from(document.querySelectorAll<HTMLButtonElement>('#scenarios button'))
+    .slice(0, 6)
+    .map((b) => b.dataset.scenario ?? b.textContent ?? '');
+  return [
+    [t('key.space'), t('keys.play')],
+    ['→', t('keys.forward', { dt: num(p.control.period_s, 1) })],
+    ['←', t('keys.back')],
+    ['r', t('keys.reset')],
+    ['1 – 6', t('keys.scenarios', { names: names.join(', ') })],
+    ['+ / −', t('keys.speed')],
+    ['i', t('keys.inspector')],
+    ['f', t('keys.fit')],
+    ['[ / ]', t('keys.zoom')],
+    [t('key.shiftArrows'), t('keys.pan')],
+    ['p', t('keys.perf')],
+    ['?', t('keys.help')],
+    ['Tab', t('keys.tab')],
+    [t('key.arrows'), t('keys.move', { fine: KEY_STEP_M / 5 })],
+    [t('key.page'), t('keys.lift')],
+    [t('key.escape'), t('keys.escape')],
+  ];
+}
 
 function typing(t: EventTarget | null): boolean {
   return t instanceof HTMLInputElement || t instanceof HTMLSelectElement || t instanceof HTMLTextAreaElement || (t instanceof HTMLElement && t.isContentEditable);
@@ -89,7 +96,7 @@ export class Keyboard {
           class: 'drone-key',
           'data-drone': String(i),
           'data-nofuzz': '',
-          'aria-label': `${id}: arrows move it, Page Up and Page Down lift and lower it`,
+          'aria-label': t('keys.drone', { id }),
         });
         b.addEventListener('focus', () => this.#model.select(i, k));
         b.addEventListener('blur', () => this.#release());
@@ -237,9 +244,9 @@ export class Keyboard {
 }
 
 /** The help dialog's shortcut table. */
-export function fillShortcuts(): void {
+export function fillShortcuts(p: Params): void {
   const body = byId('shortcuts').querySelector('tbody');
   if (!body) return;
   body.textContent = '';
-  for (const [keys, does] of SHORTCUTS) body.append(el('tr', {}, el('th', { scope: 'row' }, keys), el('td', {}, does)));
+  for (const [keys, does] of shortcuts(p)) body.append(el('tr', {}, el('th', { scope: 'row' }, keys), el('td', {}, does)));
 }

@@ -7,6 +7,7 @@
 
 import { COLOURS } from '../view/render/style';
 import { core } from '../core';
+import { t } from '../i18n';
 import type { LabModel } from '../model/lab';
 import { el } from '../view/dom';
 import { errorText } from '../model/errors';
@@ -40,7 +41,7 @@ export class Editor {
     private readonly panes: Panes,
     private readonly button: HTMLButtonElement,
   ) {
-    this.panel = el('section', { id: 'editor', 'aria-label': 'Scenario editor', hidden: '' }, this.body);
+    this.panel = el('section', { id: 'editor', 'aria-label': t('ed.title'), hidden: '' }, this.body);
     document.getElementById('panes')?.after(this.panel);
     button.addEventListener('click', () => (this.active ? this.close() : this.open()));
     panes.addOverlay((ctx, k, view) => this.drawOverlay(ctx, k, view));
@@ -351,7 +352,7 @@ export class Editor {
     return this.field(label, input, (v) => {
       const n = Number(v);
       if (v.trim() === '' || !Number.isFinite(n)) {
-        showError(`editor: ${label}: must be a number (got "${v}")`);
+        showError(t('ed.notNumber', { what: label, got: v }));
         input.value = String(value);
         return;
       }
@@ -363,8 +364,8 @@ export class Editor {
   render(): void {
     const s = this.draft;
     if (!s) return;
-    const ringN = el('input', { id: 'ed-ring-n', type: 'text', inputmode: 'numeric', size: '3', value: '8', 'aria-label': 'Ring drones' });
-    const streamN = el('input', { id: 'ed-stream-n', type: 'text', inputmode: 'numeric', size: '3', value: '3', 'aria-label': 'Stream drones' });
+    const ringN = el('input', { id: 'ed-ring-n', type: 'text', inputmode: 'numeric', size: '3', value: '8', 'aria-label': t('ed.ringN') });
+    const streamN = el('input', { id: 'ed-stream-n', type: 'text', inputmode: 'numeric', size: '3', value: '3', 'aria-label': t('ed.streamN') });
     const button = (id: string, label: string, go: () => void, title = '') => {
       const b = el('button', { id, type: 'button', title }, label);
       b.addEventListener('click', go);
@@ -373,18 +374,18 @@ export class Editor {
     const presets = el(
       'div',
       { class: 'ed-row' },
-      el('b', {}, 'Presets: '),
-      button('ed-ring', 'Ring', () => this.preset('ring', Number(ringN.value)), 'N drones on a circle swap places'),
+      el('b', {}, `${t('ed.presets')} `),
+      button('ed-ring', t('ed.ring'), () => this.preset('ring', Number(ringN.value)), t('ed.ring.title')),
       ringN,
-      button('ed-crossing', '4-way crossing', () => this.preset('crossing')),
-      button('ed-overtake', 'Overtake', () => this.preset('overtake', Number(streamN.value)), 'A stream of N drones overtakes a slow one'),
+      button('ed-crossing', t('ed.crossing'), () => this.preset('crossing')),
+      button('ed-overtake', t('ed.overtake'), () => this.preset('overtake', Number(streamN.value)), t('ed.overtake.title')),
       streamN,
     );
     const nameIn = el('input', { id: 'ed-name', type: 'text', size: '16', value: s.name });
-    const head = el('div', { class: 'ed-row' }, this.field('Name', nameIn, (v) => this.setName(v)), this.numberField('Time limit (s)', s.time_limit_s, (v) => this.edit((x) => { x.time_limit_s = v; })));
-    const drones = el('table', { class: 'ed-drones' }, el('tr', {}, ...['', 'id', 'avoids', 'depart (s)', 'lands', 'points', ''].map((h) => el('th', {}, h))));
+    const head = el('div', { class: 'ed-row' }, this.field(t('ed.name'), nameIn, (v) => this.setName(v)), this.numberField(t('ed.limit'), s.time_limit_s, (v) => this.edit((x) => { x.time_limit_s = v; })));
+    const drones = el('table', { class: 'ed-drones' }, el('tr', {}, ...['', 'id', t('ed.avoids'), t('ed.depart'), t('ed.lands'), t('ed.points'), ''].map((h) => el('th', {}, h))));
     s.drones.forEach((d, i) => {
-      const pick = el('input', { type: 'radio', name: 'ed-selected', 'aria-label': `Select ${d.id}` });
+      const pick = el('input', { type: 'radio', name: 'ed-selected', 'aria-label': t('ed.select', { id: d.id }) });
       pick.checked = i === this.selected;
       pick.addEventListener('change', () => {
         this.selected = i;
@@ -393,32 +394,32 @@ export class Editor {
       });
       const id = el('input', { type: 'text', size: '8', value: d.id, 'aria-label': 'id' });
       id.addEventListener('change', () => this.setDrone(i, 'id', id.value));
-      const avoids = el('input', { type: 'checkbox', 'aria-label': `${d.id} avoids` });
+      const avoids = el('input', { type: 'checkbox', 'aria-label': t('ed.droneAvoids', { id: d.id }) });
       avoids.checked = d.avoids;
       avoids.addEventListener('change', () => this.setDrone(i, 'avoids', avoids.checked));
-      const land = el('input', { type: 'checkbox', 'aria-label': `${d.id} lands` });
+      const land = el('input', { type: 'checkbox', 'aria-label': t('ed.droneLands', { id: d.id }) });
       land.checked = d.land;
       land.addEventListener('change', () => this.setDrone(i, 'land', land.checked));
       const depart = el('input', { type: 'text', inputmode: 'decimal', size: '5', value: String(d.depart_s), 'aria-label': `${d.id} depart_s` });
       depart.addEventListener('change', () => {
         const v = Number(depart.value);
         if (depart.value.trim() === '' || !Number.isFinite(v)) {
-          showError(`editor: ${d.id} depart_s: must be a number (got "${depart.value}")`);
+          showError(t('ed.notNumber', { what: `${d.id} depart_s`, got: depart.value }));
           return;
         }
         this.setDrone(i, 'depart_s', v);
       });
-      drones.append(el('tr', { 'data-drone': String(i), class: i === this.selected ? 'selected' : '' }, el('td', {}, pick), el('td', {}, id), el('td', {}, avoids), el('td', {}, depart), el('td', {}, land), el('td', { class: 'num' }, String(d.route.length)), el('td', {}, button(`ed-remove-${i}`, '✕', () => this.removeDrone(i), `Remove ${d.id}`))));
+      drones.append(el('tr', { 'data-drone': String(i), class: i === this.selected ? 'selected' : '' }, el('td', {}, pick), el('td', {}, id), el('td', {}, avoids), el('td', {}, depart), el('td', {}, land), el('td', { class: 'num' }, String(d.route.length)), el('td', {}, button(`ed-remove-${i}`, '✕', () => this.removeDrone(i), t('ed.remove', { id: d.id })))));
     });
     const sel = s.drones[this.selected];
     const points = el('table', { class: 'ed-points' }, el('tr', {}, ...['#', 'x (m)', 'y (m)', 'z (m)', ''].map((h) => el('th', {}, h))));
     sel?.route.forEach((p: Point, k) => {
       const cell = (c: 0 | 1 | 2) => {
-        const input = el('input', { type: 'text', inputmode: 'decimal', size: '7', value: String(p[c]), 'aria-label': `point ${k} ${'xyz'[c]}` });
+        const input = el('input', { type: 'text', inputmode: 'decimal', size: '7', value: String(p[c]), 'aria-label': t('ed.point', { k, c: 'xyz'[c]! }) });
         input.addEventListener('change', () => {
           const v = Number(input.value);
           if (input.value.trim() === '' || !Number.isFinite(v)) {
-            showError(`editor: point ${k} ${'xyz'[c]}: must be a number (got "${input.value}")`);
+            showError(t('ed.notNumber', { what: t('ed.point', { k, c: 'xyz'[c]! }), got: input.value }));
             input.value = String(p[c]);
             return;
           }
@@ -428,26 +429,26 @@ export class Editor {
         });
         return el('td', {}, input);
       };
-      points.append(el('tr', {}, el('td', {}, k === 0 ? 'start' : String(k)), cell(0), cell(1), cell(2), el('td', {}, button(`ed-remove-point-${k}`, '✕', () => this.removeWaypoint(this.selected, k), 'Remove this point'))));
+      points.append(el('tr', {}, el('td', {}, k === 0 ? t('ed.start') : String(k)), cell(0), cell(1), cell(2), el('td', {}, button(`ed-remove-point-${k}`, '✕', () => this.removeWaypoint(this.selected, k), t('ed.removePoint')))));
     });
     const actions = el(
       'div',
       { class: 'ed-row' },
-      button('ed-add-drone', '+ Drone', () => this.addDrone()),
-      button('ed-add-point', '+ Waypoint', () => this.addWaypoint(this.selected), 'Add a waypoint to the selected drone (or double-click in a pane)'),
-      button('ed-undo', 'Undo', () => this.undo(), 'Ctrl+Z'),
-      button('ed-save', 'Save JSON', () => this.save(), 'A dffp-scenario/1 file: dffp run --scenario FILE.json'),
-      button('ed-done', 'Done', () => this.close()),
+      button('ed-add-drone', t('ed.addDrone'), () => this.addDrone()),
+      button('ed-add-point', t('ed.addPoint'), () => this.addWaypoint(this.selected), t('ed.addPoint.title')),
+      button('ed-undo', t('ed.undo'), () => this.undo(), 'Ctrl+Z'),
+      button('ed-save', t('ed.save'), () => this.save(), t('ed.save.title')),
+      button('ed-done', t('ed.done'), () => this.close()),
     );
     (actions.querySelector('#ed-undo') as HTMLButtonElement).disabled = this.undoStack.length === 0;
     actions.querySelector('#ed-save')?.setAttribute('data-nofuzz', '');
     this.body.replaceChildren(
-      el('h2', {}, 'Scenario editor'),
-      el('p', { class: 'ed-help' }, 'Drag a waypoint in either pane (the square is the start); double-click to add one to the selected drone. Every edit restarts both panes with it.'),
+      el('h2', {}, t('ed.title')),
+      el('p', { class: 'ed-help' }, t('ed.help')),
       presets,
       head,
       drones,
-      el('h3', {}, sel ? `${sel.id}'s route` : 'No drone'),
+      el('h3', {}, sel ? t('ed.route', { id: sel.id }) : t('ed.noDrone')),
       points,
       actions,
     );

@@ -4,24 +4,25 @@
 // mean minimum separation or worst-case separation; cells whose setting keeps every run at or
 // above the collision distance are outlined. A click applies the cell's setting.
 
+import { t } from '../i18n';
 import { el } from '../view/dom';
 import { GRID_AXES as AXES, type GridAxis as AxisName, type SweepResult, type SweepRow } from '../types';
-import { fmt } from './tables';
+import { fmt, shortest } from './tables';
 
 type Metric = 'total' | 'min' | 'worst';
 type RankBy = 'overhead' | 'worst';
 
 const METRICS: Record<Metric, { label: string; better: 'low' | 'high'; unit: string }> = {
-  total: { label: 'total overhead', better: 'low', unit: 's' },
-  min: { label: 'minimum separation (mean over seeds)', better: 'high', unit: 'm' },
-  worst: { label: 'worst minimum separation', better: 'high', unit: 'm' },
+  total: { label: t('hm.total'), better: 'low', unit: 's' },
+  min: { label: t('hm.min'), better: 'high', unit: 'm' },
+  worst: { label: t('hm.worst'), better: 'high', unit: 'm' },
 };
 
 /** Viridis, dark (worse) to light (better): readable in grey and by most colour-blind eyes. */
 const VIRIDIS = [[68, 1, 84], [59, 82, 139], [33, 145, 140], [94, 201, 98], [253, 231, 37]] as const;
 
-function colour(t: number): string {
-  const x = Math.max(0, Math.min(1, t)) * (VIRIDIS.length - 1);
+function colour(v: number): string {
+  const x = Math.max(0, Math.min(1, v)) * (VIRIDIS.length - 1);
   const k = Math.min(VIRIDIS.length - 2, Math.floor(x));
   const a = VIRIDIS[k]!, b = VIRIDIS[k + 1]!, f = x - k;
   const c = a.map((v, i) => Math.round(v + (b[i]! - v) * f));
@@ -88,17 +89,17 @@ export class Heatmap {
       { class: 'xp-heat-controls' },
       select('x', axes, this.x, (v) => { if (v === this.y) this.y = this.x; this.x = v; this.render(); }),
       select('y', axes, this.y, (v) => { if (v === this.x) this.x = this.y; this.y = v; this.render(); }),
-      select('colour', (Object.keys(METRICS) as Metric[]).map((m): [Metric, string] => [m, METRICS[m].label]), this.metric, (v) => { this.metric = v; this.render(); }),
-      select('others', [['best', 'best of'], ['fixed', 'fixed at']], this.mode, (v) => { this.mode = v; this.render(); }),
+      select(t('hm.colour'), (Object.keys(METRICS) as Metric[]).map((m): [Metric, string] => [m, METRICS[m].label]), this.metric, (v) => { this.metric = v; this.render(); }),
+      select(t('hm.others'), [['best', t('hm.bestOf')], ['fixed', t('hm.fixedAt')]], this.mode, (v) => { this.mode = v; this.render(); }),
     );
     if (this.mode === 'fixed') {
       for (const a of others) {
         const vs = this.values[a];
         if (this.fixed[a] === undefined || !vs.includes(this.fixed[a]!)) this.fixed[a] = vs[0];
-        box.append(select(a, vs.map((v): [string, string] => [String(v), String(v)]), String(this.fixed[a]), (v) => { this.fixed[a] = Number(v); this.render(); }));
+        box.append(select(a, vs.map((v): [string, string] => [String(v), shortest(v)]), String(this.fixed[a]), (v) => { this.fixed[a] = Number(v); this.render(); }));
       }
     } else {
-      box.append(select('best by', [['overhead', 'least overhead, safe first'], ['worst', 'largest worst-case separation']], this.rankBy, (v) => { this.rankBy = v; this.render(); }));
+      box.append(select(t('hm.bestBy'), [['overhead', t('hm.byOverhead')], ['worst', t('hm.byWorst')]], this.rankBy, (v) => { this.rankBy = v; this.render(); }));
     }
     return box;
   }
@@ -109,26 +110,35 @@ export class Heatmap {
     const m = METRICS[this.metric];
     const nums = picks.flat().map((r) => (r ? metricOf(r, this.metric) : null)).filter((v): v is number => v !== null);
     const lo = Math.min(...nums), hi = Math.max(...nums);
-    const table = el('table', { class: 'xp-heat', 'aria-label': `${m.label} over ${this.x} and ${this.y}` });
-    table.append(el('tr', {}, el('th', { class: 'corner' }, `${this.y} \\ ${this.x}`), ...xs.map((v) => el('th', { scope: 'col' }, String(v)))));
+    const table = el('table', { class: 'xp-heat', 'aria-label': t('hm.over', { m: m.label, x: this.x, y: this.y }) });
+    table.append(el('tr', {}, el('th', { class: 'corner' }, `${this.y} \\ ${this.x}`), ...xs.map((v) => el('th', { scope: 'col' }, shortest(v)))));
     ys.forEach((yv, j) => {
-      const tr = el('tr', {}, el('th', { scope: 'row' }, String(yv)));
+      const tr = el('tr', {}, el('th', { scope: 'row' }, shortest(yv)));
       xs.forEach((xv, i) => {
         const row = picks[j]![i]!;
         const v = row ? metricOf(row, this.metric) : null;
         const td = el('td');
         if (row) {
-          const t = v === null || hi === lo ? 0.5 : (v - lo) / (hi - lo);
-          const good = m.better === 'low' ? 1 - t : t;
+          const at = v === null || hi === lo ? 0.5 : (v - lo) / (hi - lo);
+          const good = m.better === 'low' ? 1 - at : at;
           // How many of the cell's settings (every value of the other two) are safe: what tells
           // the cells apart when the best of each is safe.
           const all = this.result.ranked.filter((r) => r.setting[this.x] === xv && r.setting[this.y] === yv);
           const safe = all.filter((r) => r.safe).length;
-          const b = el('button', { type: 'button', class: `xp-cell${row.safe ? ' feasible' : ''}`, 'data-x': String(xv), 'data-y': String(yv) }, v === null ? 'DNF' : fmt(v, 1), el('small', { class: 'xp-safe' }, `${safe}/${all.length} safe`));
+          const b = el('button', { type: 'button', class: `xp-cell${row.safe ? ' feasible' : ''}`, 'data-x': String(xv), 'data-y': String(yv) }, v === null ? 'DNF' : fmt(v, 1), el('small', { class: 'xp-safe' }, t('hm.safeN', { k: safe, n: all.length })));
           b.style.background = v === null ? '#777' : colour(good);
           b.style.color = good > 0.6 ? '#111' : '#fff';
           const s = row.setting;
-          b.title = `${AXES.map((a) => `${a} ${s[a]}`).join(', ')}: total overhead ${fmt(row.total_overhead_s)} s, worst separation ${fmt(row.min_separation_m)} m${row.safe ? ', safe (outlined)' : ', not safe'}; ${safe} of the ${all.length} settings with this ${this.x} and ${this.y} are safe. Click to apply.`;
+          b.title = t('hm.cell', {
+            setting: AXES.map((a) => `${a} ${shortest(s[a])}`).join(', '),
+            t: fmt(row.total_overhead_s),
+            w: fmt(row.min_separation_m),
+            safe: t(row.safe ? 'hm.isSafe' : 'hm.notSafe'),
+            k: safe,
+            n: all.length,
+            x: this.x,
+            y: this.y,
+          });
           b.addEventListener('click', () => this.apply(row));
           td.append(b);
         }
@@ -139,13 +149,18 @@ export class Heatmap {
     const legend = el(
       'p',
       { class: 'xp-below' },
-      `Colour: ${m.label} (${m.unit}), light is better. Outlined: every mission${this.result.seeds ? ' with every seed' : ''} at or above the collision distance. ${this.mode === 'best' ? `Each cell shows the best setting for its pair (${this.rankBy === 'overhead' ? 'least overhead, safe first' : 'largest worst-case separation'}).` : 'The other parameters are fixed at the values chosen.'} Click a cell to apply its setting.`,
+      t('hm.legend', {
+        m: m.label,
+        unit: m.unit,
+        seeds: this.result.seeds ? t('hm.everySeed') : '',
+        mode: this.mode === 'best' ? t('hm.best', { by: t(this.rankBy === 'overhead' ? 'hm.byOverhead' : 'hm.byWorst') }) : t('hm.fixed'),
+      }),
     );
     // The colour scale with its end values and unit, worse (dark) to better (light).
     const [worse, better] = m.better === 'low' ? [hi, lo] : [lo, hi];
     const bar = el(
       'div',
-      { class: 'xp-colourbar', role: 'img', 'aria-label': `${m.label}: dark ${fmt(worse, 1)} ${m.unit}, light ${fmt(better, 1)} ${m.unit}` },
+      { class: 'xp-colourbar', role: 'img', 'aria-label': t('hm.bar', { m: m.label, worse: fmt(worse, 1), better: fmt(better, 1), unit: m.unit }) },
       el('span', {}, `${fmt(worse, 1)} ${m.unit}`),
       el('span', { class: 'xp-ramp', style: `background: linear-gradient(to right, ${VIRIDIS.map((c) => `rgb(${c.join(', ')})`).join(', ')})` }),
       el('span', {}, `${fmt(better, 1)} ${m.unit} (${m.label})`),

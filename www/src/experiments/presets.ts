@@ -2,6 +2,7 @@
 // scenario objects (the core checks them like any file): a ring of N drones swapping places,
 // a 4-way crossing, and a stream of N drones overtaking a slow one.
 
+import { num, t } from '../i18n';
 import type { DroneSpec, Scenario } from '../types';
 
 /** Flight altitude, m: the thesis's missions. */
@@ -16,7 +17,7 @@ const scenario = (name: string, description: string, drones: DroneSpec[]): Scena
 const round3 = (v: number) => Math.round(v * 1000) / 1000 + 0;
 
 function count(n: number, lo: number, what: string): number {
-  if (!Number.isInteger(n) || n < lo || n > MAX_PRESET_DRONES) throw new Error(`${what}: N must be a whole number from ${lo} to ${MAX_PRESET_DRONES} (got ${n})`);
+  if (!Number.isInteger(n) || n < lo || n > MAX_PRESET_DRONES) throw new Error(t('ed.count', { what, lo, hi: MAX_PRESET_DRONES, got: String(n) }));
   return n;
 }
 
@@ -30,14 +31,14 @@ export function ring(n: number): Scenario {
     const x = round3(r * Math.sin(a)), y = round3(r * Math.cos(a));
     return drone(`r${k + 1}`, [[x, y, ALT], [round3(-x), round3(-y), ALT]]);
   });
-  return scenario('ring', `${n} drones on a ${r.toFixed(0)} m circle swap places with the one opposite.`, drones);
+  return scenario('ring', t('ed.desc.ring', { n, r: num(r, 0) }), drones);
 }
 
 /** Four drones from north, east, south and west to the opposite side, 200 m out. */
 export function crossing(): Scenario {
   const d = 200;
   const legs: [string, number, number][] = [['north', 0, d], ['east', d, 0], ['south', 0, -d], ['west', -d, 0]];
-  return scenario('crossing', 'Four drones from north, east, south and west fly to the opposite side.', legs.map(([id, x, y]) => drone(id, [[x, y, ALT], [-x + 0, -y + 0, ALT]])));
+  return scenario('crossing', t('ed.desc.crossing'), legs.map(([id, x, y]) => drone(id, [[x, y, ALT], [-x + 0, -y + 0, ALT]])));
 }
 
 /** A slow drone that does not avoid, and a stream of N drones 80 m apart catching it on its
@@ -50,5 +51,5 @@ export function overtake(n: number): Scenario {
   for (let y = 0; y < end; y += 40) slow.push([0, y, ALT]);
   slow.push([0, end, ALT]);
   const stream = Array.from({ length: n }, (_, k) => drone(`s${k + 1}`, [[0, -200 - 80 * k, ALT], [0, end + 100, ALT]]));
-  return scenario('overtake', `A stream of ${n} drones overtakes a slow drone (half speed) that does not avoid.`, [drone('slow', slow, false), ...stream]);
+  return scenario('overtake', t('ed.desc.overtake', { n }), [drone('slow', slow, false), ...stream]);
 }

@@ -2,13 +2,14 @@
 // the sweep as a sortable table. Display only: every number is the command line's (one seed)
 // or the core's statistics (several seeds, shown as mean ± the 95 % interval's half-width).
 
+import { type Key, num, t } from '../i18n';
 import { el } from '../view/dom';
 import { termEl } from '../view/terms';
 import { DEFAULT_SEED, THESIS, type CellStats, type Output, type RunReport, type SeededResult, type Summary, type SweepResult, type SweepRow } from '../types';
 
 /** `v` with `d` decimals, or a dash. */
 export function fmt(v: number | null | undefined, d = 2): string {
-  return v === null || v === undefined || !Number.isFinite(v) ? '—' : v.toFixed(d);
+  return num(v, d);
 }
 
 /** "mean ± half-width" of a summary (the mean alone with one value). */
@@ -20,8 +21,13 @@ export function meanCi(s: Summary | undefined, d = 2): string {
 
 function summaryTitle(s: Summary | undefined): string {
   if (!s) return '';
-  const ci = s.ci95 ? `95 % interval ${fmt(s.ci95[0])} to ${fmt(s.ci95[1])}` : 'one value';
-  return `${s.n} runs${s.missing ? ` (+${s.missing} with none)` : ''}: ${ci}, sd ${fmt(s.sd)}, min ${fmt(s.min)}, max ${fmt(s.max)}`;
+  const ci = s.ci95 ? t('xt.ci', { lo: fmt(s.ci95[0]), hi: fmt(s.ci95[1]) }) : t('xt.one');
+  return t('xt.summary', { runs: t('xt.runs', { n: s.n }), missing: s.missing ? t('xt.missing', { n: s.missing }) : '', ci, sd: fmt(s.sd), min: fmt(s.min), max: fmt(s.max) });
+}
+
+/** A setting's value as the core gives it (its shortest decimal), with the page's decimal sign. */
+export function shortest(v: number): string {
+  return num(v, Number.isInteger(v) ? 0 : Math.min(6, String(v).split('.')[1]?.length ?? 0));
 }
 
 export const isSeeded = (o: Output): o is SeededResult => !Array.isArray(o) && 'cells' in o;
@@ -56,7 +62,8 @@ function valueCell(f: Figures, field: 'overhead_s' | 'min_separation_m' | 'missi
   if (f.cell) td.title = summaryTitle(f.cell.stats[field]);
   if (mark && f.below) {
     td.classList.add('bad');
-    td.title = `${td.title ? `${td.title}; ` : ''}below the collision distance${f.cell ? ` in ${f.cell.below_collision_runs} of ${f.cell.runs.length} runs, worst ${fmt(f.cell.worst_min_separation_m)} m` : ''}`;
+    const where = f.cell ? t('xt.belowIn', { k: f.cell.below_collision_runs, n: f.cell.runs.length, w: fmt(f.cell.worst_min_separation_m) }) : '';
+    td.title = `${td.title ? `${td.title}; ` : ''}${t('xt.below')}${where}`;
   }
   return td;
 }
@@ -93,7 +100,7 @@ function openButton(label: string, title: string, go: () => void): HTMLButtonEle
   return b;
 }
 
-/** A column heading with its "ST" (the thesis's time overhead) defined where it appears. */
+/** A column heading from the catalogue, with its "ST" (the thesis's time overhead) defined where it appears. */
 function withTerms(h: string): (Node | string)[] {
   const at = h.search(/\bST\b/);
   return at < 0 ? [h] : [h.slice(0, at), termEl('ST', 'st'), h.slice(at + 2)];
@@ -103,24 +110,25 @@ function withTerms(h: string): (Node | string)[] {
 export function table51(o: Output, cd: number, act: RowActions): HTMLElement {
   const fs = figures(o, cd);
   const seeded = isSeeded(o);
-  const head = el('tr', {}, ...['scenario', 'base s', 'FFP ST s', 'FFP min d m', 'D-FFP ST s', 'D-FFP min d m', 'thesis base', 'FFP ST', 'FFP min d', 'D-FFP ST', 'D-FFP min d', ''].map((h) => el('th', {}, ...withTerms(h))));
+  const keys: Key[] = ['xt.scenario', 'xt.base', 'xt.ffpSt', 'xt.ffpMin', 'xt.dffpSt', 'xt.dffpMin', 'xt.thesisBase', 'xt.thesisFfpSt', 'xt.thesisFfpMin', 'xt.thesisDffpSt', 'xt.thesisDffpMin'];
+  const head = el('tr', {}, ...[...keys.map((k) => t(k)), ''].map((h) => el('th', {}, ...withTerms(h))));
   const body = el('tbody');
-  THESIS.table_5_1.forEach((t, k) => {
+  THESIS.table_5_1.forEach((th, k) => {
     const [none, ffp, dffp] = [fs[3 * k], fs[3 * k + 1], fs[3 * k + 2]];
     if (!none || !ffp || !dffp) return;
     const seed = Number(none.run.seed);
     body.append(
       el(
         'tr',
-        { 'data-scenario': t.scenario },
-        el('th', { scope: 'row' }, t.scenario),
+        { 'data-scenario': th.scenario },
+        el('th', { scope: 'row' }, th.scenario),
         valueCell(none, 'mission_time_s', false),
         valueCell(ffp, 'overhead_s', false),
         valueCell(ffp, 'min_separation_m', true),
         valueCell(dffp, 'overhead_s', false),
         valueCell(dffp, 'min_separation_m', true),
-        ...[t.min_time_s, t.ffp_overhead_s, t.ffp_min_m, t.dffp_overhead_s, t.dffp_min_m].map((v) => el('td', { class: 'num thesis' }, fmt(v))),
-        el('td', {}, openButton('open', `Open ${t.scenario} in the panes (seed ${seed})`, () => act.open(t.scenario, seed))),
+        ...[th.min_time_s, th.ffp_overhead_s, th.ffp_min_m, th.dffp_overhead_s, th.dffp_min_m].map((v) => el('td', { class: 'num thesis' }, fmt(v))),
+        el('td', {}, openButton(t('xt.open'), t('xt.openScenario', { name: th.scenario, seed }), () => act.open(th.scenario, seed))),
       ),
     );
   });
@@ -132,7 +140,7 @@ export function table51(o: Output, cd: number, act: RowActions): HTMLElement {
       el(
         'tr',
         {},
-        el('th', { scope: 'row' }, seeded ? 'mean of means' : 'mean'),
+        el('th', { scope: 'row' }, t(seeded ? 'xt.meanOfMeans' : 'xt.mean')),
         ...h.means.map((v) => el('td', { class: 'num' }, fmt(v))),
         ...[tm((r) => r.min_time_s), tm((r) => r.ffp_overhead_s), tm((r) => r.ffp_min_m), tm((r) => r.dffp_overhead_s), tm((r) => r.dffp_min_m)].map((v) => el('td', { class: 'num thesis' }, fmt(v))),
         el('td'),
@@ -141,10 +149,10 @@ export function table51(o: Output, cd: number, act: RowActions): HTMLElement {
   }
   const lines = [
     h.cut === null
-      ? 'Not every run completed (DNF), so no mean row.'
-      : `D-FFP cuts the mean overhead by ${h.cut.toFixed(1)} % here (${THESIS.overhead_cut_pct.toFixed(1)} % in the thesis).`,
+      ? t('xt.dnf')
+      : t('xt.cut', { v: num(h.cut, 1), thesis: num(THESIS.overhead_cut_pct, 1) }),
   ];
-  if (h.below.length) lines.push(`Below the ${cd} m collision distance${seeded ? ' with some seed' : ''}: ${h.below.join(', ')} (marked red; see the sweep for settings that are not).`);
+  if (h.below.length) lines.push(t('xt.belowCd', { cd, some: seeded ? t('xt.someSeed') : '', list: h.below.join(', ') }));
   return el('div', { class: 'xp-result' }, el('table', { class: 'xp-table' }, el('thead', {}, head), body, foot), ...lines.map((l, i) => el('p', { class: i === 0 ? 'xp-headline' : 'xp-below' }, l)));
 }
 
@@ -159,24 +167,24 @@ export function table52(o: Output, cd: number, act: RowActions): HTMLElement {
   const fs = figures(o, cd);
   const seeded = isSeeded(o);
   const cols = seeded
-    ? ['drones', 'total s', 'overhead s', 'min d m', 'worst m', `runs < ${cd} m`, 'collisions', 'thesis total s', 'mean min d', 'collisions', '']
-    : ['drones', 'total s', 'overhead s', 'mean min d m', 'collisions', 'thesis total s', 'mean min d', 'collisions', ''];
+    ? [t('xt.drones'), t('xt.total'), t('xt.overhead'), t('xt.minD'), t('xt.worst'), t('xt.runsBelow', { cd }), t('xt.collisions'), t('xt.thesisTotal'), t('xt.meanMin'), t('xt.collisions'), '']
+    : [t('xt.drones'), t('xt.total'), t('xt.overhead'), t('xt.meanMinM'), t('xt.collisions'), t('xt.thesisTotal'), t('xt.meanMin'), t('xt.collisions'), ''];
   const body = el('tbody');
   for (const f of fs) {
     const n = f.run.drones.length;
-    const t = THESIS.table_5_2.find((r) => r[0] === n);
+    const th = THESIS.table_5_2.find((r) => r[0] === n);
     const seed = Number(f.run.seed);
     const cells: HTMLElement[] = [el('th', { scope: 'row' }, String(n)), valueCell(f, 'mission_time_s', false), valueCell(f, 'overhead_s', false)];
     if (f.cell) {
-      cells.push(valueCell(f, 'min_separation_m', true), el('td', { class: 'num' }, fmt(f.cell.worst_min_separation_m)), el('td', { class: 'num' }, `${(100 * f.cell.below_collision_share).toFixed(0)} %`), el('td', { class: 'num' }, meanCi(f.cell.stats.possible_collisions, 1)));
+      cells.push(valueCell(f, 'min_separation_m', true), el('td', { class: 'num' }, fmt(f.cell.worst_min_separation_m)), el('td', { class: 'num' }, `${num(100 * f.cell.below_collision_share, 0)} %`), el('td', { class: 'num' }, meanCi(f.cell.stats.possible_collisions, 1)));
     } else {
       cells.push(el('td', { class: 'num' }, fmt(meanMin(f.run))), el('td', { class: `num${Number(f.run.possible_collisions) ? ' bad' : ''}` }, String(f.run.possible_collisions)));
     }
-    cells.push(...(t ? [fmt(t[1]), fmt(t[2]), String(t[3])] : ['—', '—', '—']).map((v) => el('td', { class: 'num thesis' }, v)));
-    cells.push(el('td', {}, openButton('open', `Open this random mission in the panes (seed ${seed})`, () => act.open('random', seed, n))));
+    cells.push(...(th ? [fmt(th[1]), fmt(th[2]), String(th[3])] : ['—', '—', '—']).map((v) => el('td', { class: 'num thesis' }, v)));
+    cells.push(el('td', {}, openButton(t('xt.open'), t('xt.openRandom', { seed }), () => act.open('random', seed, n))));
     body.append(el('tr', { 'data-drones': String(n) }, ...cells));
   }
-  const note = `D-FFP, random missions drawn by our generator in ArduSim's area${seeded ? '; each seed draws its own mission' : ''}: only the trend compares with the thesis's.`;
+  const note = t('xt.note52', { each: seeded ? t('xt.eachSeed') : '' });
   return el('div', { class: 'xp-result' }, el('table', { class: 'xp-table' }, el('thead', {}, el('tr', {}, ...cols.map((c) => el('th', {}, c)))), body), el('p', { class: 'xp-below' }, note));
 }
 
@@ -185,7 +193,7 @@ export function table52(o: Output, cd: number, act: RowActions): HTMLElement {
 export function protocolTable(o: Output, cd: number, act: RowActions): HTMLElement {
   const fs = figures(o, cd);
   const seeded = isSeeded(o);
-  const cols = ['scenario', 'protocol', 'overhead s', 'min sep m', ...(seeded ? ['worst m'] : []), 'LoS', 'conflicts', 'route eff', ''];
+  const cols = [t('xt.scenario'), t('xt.protocol'), t('xt.overhead'), t('xt.minSep'), ...(seeded ? [t('xt.worst')] : []), 'LoS', t('xt.conflicts'), t('xt.routeEff'), ''];
   const body = el('tbody');
   for (const f of fs) {
     const r = f.run;
@@ -193,13 +201,13 @@ export function protocolTable(o: Output, cd: number, act: RowActions): HTMLEleme
     const random = r.scenario.startsWith('random-');
     const seed = Number(r.seed);
     const field = (k: 'los_events' | 'conflicts' | 'route_efficiency', d: number) => (f.cell ? meanCi(f.cell.stats[k], d) : fmt(r[k] === null ? null : Number(r[k]), d));
-    const cells: HTMLElement[] = [el('th', { scope: 'row' }, random ? `random ${n}` : r.scenario), el('td', {}, f.protocol), valueCell(f, 'overhead_s', false), valueCell(f, 'min_separation_m', true)];
+    const cells: HTMLElement[] = [el('th', { scope: 'row' }, random ? t('xt.random', { n }) : r.scenario), el('td', {}, f.protocol), valueCell(f, 'overhead_s', false), valueCell(f, 'min_separation_m', true)];
     if (f.cell) cells.push(el('td', { class: 'num' }, fmt(f.cell.worst_min_separation_m)));
     cells.push(el('td', { class: 'num' }, field('los_events', f.cell ? 1 : 0)), el('td', { class: 'num' }, field('conflicts', f.cell ? 1 : 0)), el('td', { class: 'num' }, field('route_efficiency', 3)));
-    cells.push(el('td', {}, openButton('open', `Open this run in the panes (seed ${seed})`, () => (random ? act.open('random', seed, n) : act.open(r.scenario, seed)))));
+    cells.push(el('td', {}, openButton(t('xt.open'), t('xt.openRun', { seed }), () => (random ? act.open('random', seed, n) : act.open(r.scenario, seed)))));
     body.append(el('tr', { 'data-protocol': f.protocol }, ...cells));
   }
-  const note = 'The field\'s measures (README, "The field\'s metrics"): LoS, losses of separation; conflicts, predicted 30 s ahead; route efficiency, planned over flown length.';
+  const note = t('xt.noteField');
   return el('div', { class: 'xp-result' }, el('table', { class: 'xp-table' }, el('thead', {}, el('tr', {}, ...cols.map((c) => el('th', {}, c)))), body), el('p', { class: 'xp-below' }, note));
 }
 
@@ -251,11 +259,11 @@ export class SweepTable {
     const rows = this.result.ranked.map((row, k) => ({ row, rank: k + 1 }));
     rows.sort((a, b) => this.dir * (this.value(a.row, a.rank, this.key) - this.value(b.row, b.rank, this.key)) || a.rank - b.rank);
     const cols: [SortKey | null, string][] = [
-      ['rank', 'rank'], ['fr_dist', 'fr_dist'], ['alpha', 'alpha'], ['dir_factor', 'dir_factor'], ['dir_ratio', 'dir_ratio'],
-      ['total', seeded ? 'total ST s (mean ± CI)' : 'total ST s'],
-      ...(seeded ? ([['min', 'min sep m (mean ± CI)'], ['worst', 'worst m']] as [SortKey, string][]) : ([['worst', 'min sep m']] as [SortKey, string][])),
-      ['safe', 'safe'],
-      ...this.missions.map((m): [null, string] => [null, `${m} ST s`]),
+      ['rank', t('xt.rank')], ['fr_dist', 'fr_dist'], ['alpha', 'alpha'], ['dir_factor', 'dir_factor'], ['dir_ratio', 'dir_ratio'],
+      ['total', t(seeded ? 'xt.totalStCi' : 'xt.totalSt')],
+      ...(seeded ? ([['min', t('xt.minSepCi')], ['worst', t('xt.worst')]] as [SortKey, string][]) : ([['worst', t('xt.minSep')]] as [SortKey, string][])),
+      ['safe', t('xt.safe')],
+      ...this.missions.map((m): [null, string] => [null, t('xt.missionSt', { m })]),
       [null, ''],
     ];
     const head = el('tr', {}, ...cols.map(([key, label]) => {
@@ -263,7 +271,7 @@ export class SweepTable {
       if (key) {
         th.classList.add('sortable');
         th.tabIndex = 0;
-        th.title = `Sort by ${label}`;
+        th.title = t('xt.sortBy', { label });
         th.addEventListener('click', () => this.sortBy(key));
         th.addEventListener('keydown', (e) => { if (e.key === 'Enter' || e.key === ' ') { e.preventDefault(); this.sortBy(key); } });
       }
@@ -273,23 +281,23 @@ export class SweepTable {
     for (const { row, rank } of rows.slice(0, MAX_TABLE_ROWS)) {
       const s = row.setting;
       const tr = el('tr', { 'data-rank': String(rank), class: row.safe ? 'safe' : '' });
-      tr.append(el('td', { class: 'num' }, String(rank)), ...[s.fr_dist, s.alpha, s.dir_factor, s.dir_ratio].map((v) => el('td', { class: 'num' }, String(v))));
+      tr.append(el('td', { class: 'num' }, String(rank)), ...[s.fr_dist, s.alpha, s.dir_factor, s.dir_ratio].map((v) => el('td', { class: 'num' }, shortest(v))));
       tr.append(el('td', { class: 'num' }, seeded ? meanCi(row.stats?.total_overhead_s) : fmt(row.total_overhead_s)));
       if (seeded) tr.append(el('td', { class: 'num' }, meanCi(row.stats?.min_separation_m)));
       const worst = el('td', { class: 'num' }, fmt(row.min_separation_m));
       if (row.min_separation_m !== null && row.min_separation_m < this.cd) worst.classList.add('bad');
-      tr.append(worst, el('td', {}, row.safe ? 'yes' : 'no'));
+      tr.append(worst, el('td', {}, t(row.safe ? 'xt.yes' : 'xt.no')));
       this.missions.forEach((m, i) => {
         const runs = row.runs.slice(i * ns, (i + 1) * ns);
         const mean = runs.every((r) => r.overhead_s !== null) ? runs.reduce((a, r) => a + r.overhead_s!, 0) / runs.length : null;
         const td = el('td', { class: 'num' });
-        td.append(openButton(fmt(mean), `Open ${m} with this setting (seed ${Number(runs[0]?.seed)})${ns > 1 ? `; mean of ${ns} seeds` : ''}`, () => this.act.openMission(row, m, Number(runs[0]?.seed ?? DEFAULT_SEED))));
+        td.append(openButton(fmt(mean), `${t('xt.openMission', { m, seed: Number(runs[0]?.seed) })}${ns > 1 ? t('xt.meanSeeds', { n: ns }) : ''}`, () => this.act.openMission(row, m, Number(runs[0]?.seed ?? DEFAULT_SEED))));
         tr.append(td);
       });
-      tr.append(el('td', {}, openButton('apply', 'Load this setting into the sliders and the live panes', () => this.act.apply(row))));
+      tr.append(el('td', {}, openButton(t('xt.apply'), t('xt.applyTitle'), () => this.act.apply(row))));
       body.append(tr);
     }
-    const note = rows.length > MAX_TABLE_ROWS ? [el('p', { class: 'xp-below' }, `The first ${MAX_TABLE_ROWS} of ${rows.length} rows in this order; the runs CSV has them all.`)] : [];
+    const note = rows.length > MAX_TABLE_ROWS ? [el('p', { class: 'xp-below' }, t('xt.first', { max: MAX_TABLE_ROWS, n: rows.length }))] : [];
     this.root.replaceChildren(el('table', { class: 'xp-table xp-sweep' }, el('thead', {}, head), body), ...note);
   }
 }

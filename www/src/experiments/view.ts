@@ -6,6 +6,7 @@
 // draws what the workers send back.
 
 import { core } from '../core';
+import { lang, num, t } from '../i18n';
 import { byId, el } from '../view/dom';
 import { errorText } from '../model/errors';
 import { showError } from '../view/errors';
@@ -34,35 +35,42 @@ import { download } from './download';
 import { Heatmap } from './heatmap';
 import { experimentPlan, type Finished, type Plan, type Runner } from './run';
 import { whyTables } from '../teaching/thesis';
-import { isSeeded, isSweep, protocolTable, SweepTable, table51, table52 } from './tables';
+import { isSeeded, isSweep, protocolTable, shortest, SweepTable, table51, table52 } from './tables';
 
 type Tab = 'table' | 'random' | 'sweep' | 'grid';
 
 const TABS: [Tab, string][] = [
-  ['table', 'Table 5.1'],
-  ['random', 'Table 5.2'],
-  ['sweep', 'Sweep (table 4.1)'],
-  ['grid', 'Your grid'],
+  ['table', t('xp.tab.table')],
+  ['random', t('xp.tab.random')],
+  ['sweep', t('xp.tab.sweep')],
+  ['grid', t('xp.tab.grid')],
 ];
 
 /** The protocols as the thesis names them in a sentence: "no avoidance, FFP and D-FFP". */
 function protocolList(kind: Kind): string {
-  const names = DEFAULT_PROTOCOLS[kind].map((p) => SHORT[p].replace(/^No/, 'no'));
-  return names.length > 1 ? `${names.slice(0, -1).join(', ')} and ${names.at(-1)}` : names.join('');
+  // "No avoidance" in a sentence is lower case; the protocols' names are names.
+  const names = DEFAULT_PROTOCOLS[kind].map((p) => (p === 'none' ? SHORT[p].charAt(0).toLocaleLowerCase() + SHORT[p].slice(1) : SHORT[p]));
+  return list(names);
+}
+
+/** Names as a list, "a, b and c", in the page's language. */
+function list(names: readonly string[]): string {
+  return names.length > 1 ? t('say.and', { a: names.slice(0, -1).join(', '), b: names.at(-1)! }) : names.join('');
 }
 
 /** Each tab's line of help, its numbers the core's (table 4.1's size is the default sweep's). */
-function tabHelp(t: Tab): string {
-  const missions = `${SWEEP_MISSIONS.slice(0, -1).join(', ')} and ${SWEEP_MISSIONS.at(-1)}`;
-  switch (t) {
+function tabHelp(tab: Tab): string {
+  switch (tab) {
     case 'table':
-      return `The ${CANONICAL.length} conflicts under ${protocolList('table')}, beside the thesis's published figures (ArduSim, one run each).`;
-    case 'random':
-      return `${protocolList('random')} on random missions in ArduSim's area; type any drone counts.`;
+      return t('xp.help.table', { n: CANONICAL.length, protocols: protocolList('table') });
+    case 'random': {
+      const p = protocolList('random');
+      return t('xp.help.random', { protocols: p.charAt(0).toLocaleUpperCase() + p.slice(1) });
+    }
     case 'sweep':
-      return `Table 4.1: ${experimentPlan('sweep').size.units} ${protocolList('sweep')} settings, each flown on ${missions}; ranked safe first, then by total overhead.`;
+      return t('xp.help.sweep', { n: experimentPlan('sweep').size.units, protocols: protocolList('sweep'), missions: list(SWEEP_MISSIONS) });
     case 'grid':
-      return `Your own grid of ${protocolList('sweep')} settings: a range (from, to, step) per parameter, flown on the sweep's ${SWEEP_MISSIONS.length} missions.`;
+      return t('xp.help.grid', { protocols: protocolList('sweep'), n: SWEEP_MISSIONS.length });
   }
 }
 
@@ -82,8 +90,8 @@ export class ExperimentsView {
   private readonly progress = el('progress', { id: 'xp-progress', max: '1', value: '0' });
   private readonly status = el('span', { id: 'xp-status' });
   // The fuzzer (controllers/fuzz.ts) leaves Run alone: a junk seed count could keep every core busy for minutes.
-  private readonly runButton = el('button', { id: 'xp-run', type: 'button', class: 'primary', 'data-nofuzz': '' }, 'Run');
-  private readonly cancelButton = el('button', { id: 'xp-cancel', type: 'button', disabled: '' }, 'Cancel');
+  private readonly runButton = el('button', { id: 'xp-run', type: 'button', class: 'primary', 'data-nofuzz': '' }, t('xp.run'));
+  private readonly cancelButton = el('button', { id: 'xp-cancel', type: 'button', disabled: '' }, t('xp.cancel'));
   private readonly note = el('p', { class: 'xp-note' });
   private readonly help = el('p', { class: 'xp-help' });
   private readonly tabButtons = new Map<Tab, HTMLButtonElement>();
@@ -94,36 +102,36 @@ export class ExperimentsView {
   /** The protocols the tables fly besides `none`: FFP and D-FFP (table 5.1) or D-FFP (5.2) as
    * the thesis did, or any others (SD-FFP, ORCA), as `--protocols` on the command line. */
   private readonly protocolIns = new Map<string, HTMLInputElement>();
-  private readonly exportCsv = el('button', { id: 'xp-csv', type: 'button', disabled: '', 'data-nofuzz': '' }, 'Runs CSV');
-  private readonly exportJson = el('button', { id: 'xp-json', type: 'button', disabled: '', 'data-nofuzz': '' }, 'Results JSON');
+  private readonly exportCsv = el('button', { id: 'xp-csv', type: 'button', disabled: '', 'data-nofuzz': '' }, t('xp.csv'));
+  private readonly exportJson = el('button', { id: 'xp-json', type: 'button', disabled: '', 'data-nofuzz': '' }, t('xp.json'));
 
   constructor(
     private readonly model: LabModel,
     private readonly runner: Runner,
     private readonly show: (view: 'lab' | 'experiments') => void,
   ) {
-    const tabs = el('div', { class: 'xp-tabs', role: 'tablist', 'aria-label': 'Experiment' });
-    for (const [t, label] of TABS) {
-      const b = el('button', { type: 'button', role: 'tab', 'data-tab': t, 'aria-selected': 'false' }, label);
-      b.addEventListener('click', () => this.select(t));
+    const tabs = el('div', { class: 'xp-tabs', role: 'tablist', 'aria-label': t('xp.tabs') });
+    for (const [tab, label] of TABS) {
+      const b = el('button', { type: 'button', role: 'tab', 'data-tab': tab, 'aria-selected': 'false' }, label);
+      b.addEventListener('click', () => this.select(tab));
       tabs.append(b);
-      this.tabButtons.set(t, b);
+      this.tabButtons.set(tab, b);
     }
-    const grid = el('fieldset', { class: 'xp-grid', 'data-for': 'grid' }, el('legend', {}, 'Grid: from, to, step'));
+    const grid = el('fieldset', { class: 'xp-grid', 'data-for': 'grid' }, el('legend', {}, t('xp.grid')));
     for (const a of GRID_AXES) {
       const v = TABLE_4_1_GRID[a];
       const [from, to] = [v[0]!, v[v.length - 1]!];
       const step = v.length > 1 ? Math.round((v[1]! - v[0]!) * 1e9) / 1e9 : 1;
       const row = el('div', { class: 'xp-axis' }, el('span', {}, a));
       for (const [k, val] of [['from', from], ['to', to], ['step', step]] as const) {
-        const input = numberInput(`xp-${a}-${k}`, String(val), 5);
-        input.setAttribute('aria-label', `${a} ${k}`);
+        const input = numberInput(`xp-${a}-${k}`, shortest(val), 5);
+        input.setAttribute('aria-label', t('xp.axis', { a, k: t(`xp.${k}`) }));
         this.gridIns.set(`${a}.${k}`, input);
         row.append(input);
       }
       grid.append(row);
     }
-    const protocols = el('fieldset', { class: 'xp-protocols', 'data-for': 'tables' }, el('legend', {}, 'Protocols'));
+    const protocols = el('fieldset', { class: 'xp-protocols', 'data-for': 'tables' }, el('legend', {}, t('xp.protocols')));
     for (const p of AVOIDING_PROTOCOLS) {
       const box = el('input', { type: 'checkbox', id: `xp-protocol-${p}` }) as HTMLInputElement;
       this.protocolIns.set(p, box);
@@ -132,9 +140,9 @@ export class ExperimentsView {
     const form = el(
       'div',
       { class: 'xp-form' },
-      el('label', {}, 'Seed ', this.seedIn),
-      el('label', { title: 'Each cell is flown with this many seeds (seed, seed + 1, ...): mean, spread, 95 % interval, worst case. 1 is the thesis\'s single run.' }, 'Seeds per cell ', this.seedsIn),
-      el('label', { 'data-for': 'random' }, 'Drones ', this.dronesIn),
+      el('label', {}, `${t('xp.seed')} `, this.seedIn),
+      el('label', { title: t('xp.seeds.title') }, `${t('xp.seeds')} `, this.seedsIn),
+      el('label', { 'data-for': 'random' }, `${t('xp.drones')} `, this.dronesIn),
       protocols,
       grid,
       this.runButton,
@@ -153,8 +161,8 @@ export class ExperimentsView {
     this.exportJson.addEventListener('click', () => this.download('json'));
     this.root = el(
       'section',
-      { id: 'experiments', 'aria-label': 'Experiments' },
-      el('h2', {}, 'Experiments'),
+      { id: 'experiments', 'aria-label': t('xp.title') },
+      el('h2', {}, t('xp.title')),
       this.note,
       tabs,
       this.help,
@@ -169,18 +177,23 @@ export class ExperimentsView {
   /** Says which parameters the experiments fly (the lab's, now). */
   updateNote(): void {
     const changed = PARAM_PATHS.filter((p) => getParam(this.model.params, p) !== getParam(DEFAULT_PARAMS, p));
-    this.note.textContent =
-      `Run in ${this.runner.pool.size} background worker${this.runner.pool.size === 1 ? '' : 's'} with the lab's current parameters` +
-      (changed.length ? ` (changed from the thesis's: ${changed.map((p) => `${p} = ${getParam(this.model.params, p)}`).join(', ')}).` : ' (the thesis\'s defaults).');
+    const value = (p: (typeof PARAM_PATHS)[number]) => {
+      const v = getParam(this.model.params, p);
+      return typeof v === 'number' ? shortest(v) : String(v);
+    };
+    this.note.textContent = t('xp.note', {
+      n: this.runner.pool.size,
+      changed: changed.length ? t('xp.changed', { list: changed.map((p) => `${p} = ${value(p)}`).join(', ') }) : t('xp.defaults'),
+    });
   }
 
-  select(t: Tab): void {
-    this.tab = t;
-    for (const [k, b] of this.tabButtons) b.setAttribute('aria-selected', String(k === t));
-    this.help.textContent = tabHelp(t);
-    this.root.dataset.tab = t;
+  select(tab: Tab): void {
+    this.tab = tab;
+    for (const [k, b] of this.tabButtons) b.setAttribute('aria-selected', String(k === tab));
+    this.help.textContent = tabHelp(tab);
+    this.root.dataset.tab = tab;
     // Each table starts from the thesis's own protocols (FFP and D-FFP; D-FFP for table 5.2).
-    if (t === 'table' || t === 'random') for (const [p, b] of this.protocolIns) b.checked = (DEFAULT_PROTOCOLS[t] as readonly string[]).includes(p);
+    if (tab === 'table' || tab === 'random') for (const [p, b] of this.protocolIns) b.checked = (DEFAULT_PROTOCOLS[tab] as readonly string[]).includes(p);
     this.updateNote();
     this.renderResult();
   }
@@ -189,13 +202,14 @@ export class ExperimentsView {
   options(): { kind: Kind; opts: Record<string, unknown> } {
     const kind: Kind = this.tab === 'grid' ? 'sweep' : this.tab;
     const parse = (text: string, what: string): number => {
-      const v = Number(text);
-      if (text.trim() === '' || !Number.isFinite(v)) throw new Error(`${kind}: ${what}: not a number (got "${text}")`);
+      // Either decimal sign: the page writes its numbers with the language's.
+      const v = Number(text.trim().replace(',', '.'));
+      if (text.trim() === '' || !Number.isFinite(v)) throw new Error(t('xp.notNumber', { kind, what, got: text }));
       return v;
     };
-    const num = (input: HTMLInputElement, what: string) => parse(input.value, what);
-    const opts: Record<string, unknown> = { params: this.model.params, seed: num(this.seedIn, 'seed') };
-    const seeds = num(this.seedsIn, 'seeds');
+    const read = (input: HTMLInputElement, what: string) => parse(input.value, what);
+    const opts: Record<string, unknown> = { params: this.model.params, seed: read(this.seedIn, 'seed') };
+    const seeds = read(this.seedsIn, 'seeds');
     if (seeds !== 1) opts.seeds = seeds;
     if (kind !== 'sweep') {
       const picked = [...this.protocolIns].filter(([, b]) => b.checked).map(([p]) => p);
@@ -212,7 +226,7 @@ export class ExperimentsView {
     if (this.tab === 'grid') {
       const grid: Record<string, unknown> = {};
       for (const a of GRID_AXES) {
-        const get = (k: string) => num(this.gridIns.get(`${a}.${k}`)!, `grid: ${a}.${k}`);
+        const get = (k: string) => read(this.gridIns.get(`${a}.${k}`)!, `grid: ${a}.${k}`);
         grid[a] = { from: get('from'), to: get('to'), step: get('step') };
       }
       opts.grid = grid;
@@ -236,21 +250,21 @@ export class ExperimentsView {
     this.runButton.disabled = true;
     this.cancelButton.disabled = false;
     this.progress.value = 0;
-    this.status.textContent = 'Starting the workers…';
+    this.status.textContent = t('xp.starting');
     this.root.dataset.running = 'true';
     try {
       const f = await this.runner.run(plan, (p) => {
         this.progress.value = p.total ? p.done / p.total : 0;
-        this.status.textContent = `${p.done} of ${p.total} missions…`;
+        this.status.textContent = t('xp.progress', { done: p.done, total: p.total });
       });
       this.finished(tab, f);
     } catch (e) {
       if (e instanceof Cancelled) {
         this.progress.value = 0;
-        this.status.textContent = 'Cancelled: the workers were stopped.';
+        this.status.textContent = t('xp.cancelled');
       }
       else {
-        this.status.textContent = 'Failed.';
+        this.status.textContent = t('xp.failed');
         showError(errorText(e));
       }
     } finally {
@@ -268,7 +282,7 @@ export class ExperimentsView {
 
   /** What the status line says of a finished run. */
   private static summary(f: Finished): string {
-    return `${f.plan.size.missions} missions in ${f.wallS.toFixed(2)} s on ${f.workers} worker${f.workers === 1 ? '' : 's'}.`;
+    return t('xp.summary', { missions: f.plan.size.missions, s: num(f.wallS, 2), n: f.workers });
   }
 
   /** Which tab a finished run belongs to (a sweep with a grid given is "your grid"). */
@@ -289,7 +303,7 @@ export class ExperimentsView {
       this.progress.value = f ? 1 : 0;
     }
     if (!f) {
-      this.results.replaceChildren(el('p', { class: 'xp-empty' }, 'Not run yet: press Run.'));
+      this.results.replaceChildren(el('p', { class: 'xp-empty' }, t('xp.empty')));
       return;
     }
     const cd = f.plan.params.metrics.collision_distance_m;
@@ -301,7 +315,7 @@ export class ExperimentsView {
       const summary = el(
         'p',
         { class: 'xp-headline' },
-        `${o.ranked.length} settings × ${SWEEP_MISSIONS.length} missions${o.seeds ? ` × ${o.seeds.length} seeds` : ''} = ${o.missions} missions: ${o.safe_settings} settings keep every mission at or above ${cd} m.`,
+        t('xp.sweepHead', { settings: o.ranked.length, missions: SWEEP_MISSIONS.length, seeds: o.seeds ? t('xp.timesSeeds', { n: o.seeds.length }) : '', all: o.missions, safe: o.safe_settings, cd }),
       );
       const table = new SweepTable(o, [...SWEEP_MISSIONS], cd, { apply, openMission });
       const heat = new Heatmap(o, apply);
@@ -309,7 +323,7 @@ export class ExperimentsView {
       const d = DEFAULT_PARAMS.dffp;
       const at = o.ranked.findIndex((r) => r.setting.fr_dist === d.fr_dist && r.setting.alpha === d.alpha && r.setting.dir_factor === d.dir_factor && r.setting.dir_ratio === d.dir_ratio);
       const rank = at >= 0 ? { at: at + 1, of: o.ranked.length, safe: o.safe_settings } : null;
-      this.results.replaceChildren(summary, whyTables(f.plan.params, rank), el('h3', {}, 'Heatmap'), heat.root, el('h3', {}, 'Every setting'), table.root);
+      this.results.replaceChildren(summary, whyTables(f.plan.params, rank), el('h3', {}, t('xp.heatmap')), heat.root, el('h3', {}, t('xp.every')), table.root);
     } else if (!f.plan.size.thesis) {
       this.results.replaceChildren(protocolTable(o, cd, { open }));
     } else if (f.plan.kind === 'table') {
@@ -317,7 +331,7 @@ export class ExperimentsView {
     } else {
       this.results.replaceChildren(table52(o, cd, { open }));
     }
-    if (isSeeded(o)) this.results.prepend(el('p', { class: 'xp-below' }, `${o.seeds.length} seeds per cell (${o.seeds[0]} to ${o.seeds[o.seeds.length - 1]}): mean ± half-width of the ${o.interval}; hover a value for the spread.`));
+    if (isSeeded(o)) this.results.prepend(el('p', { class: 'xp-below' }, t('xp.seeded', { n: o.seeds.length, first: o.seeds[0]!, last: o.seeds[o.seeds.length - 1]!, interval: lang() === 'en' ? o.interval : t('xp.interval') })));
   }
 
   /** Opens a scenario in the live panes with `params` and `seed`, and goes to the lab. */

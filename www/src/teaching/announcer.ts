@@ -3,6 +3,7 @@
 // finishing, the run finishing, a jump in time. Only while the run goes forward by itself or
 // by a step: scrubbing says where it landed, once. Each message is kept until the next.
 
+import { num, t } from '../i18n';
 import type { LabModel } from '../model/lab';
 import { byId } from '../view/dom';
 import { shortName } from '../view/names';
@@ -12,6 +13,11 @@ import type { Panes } from '../view/panes';
 const THRESHOLDS = [100, 50, 30, 20, 15, 10, 5, 2];
 /** Individual drones finishing are announced up to this many drones. */
 const MAX_NAMED_DRONES = 10;
+
+/** Names as a list: "a, b and c" in the page's language. */
+function list(names: string[]): string {
+  return names.length < 2 ? names.join('') : t('say.and', { a: names.slice(0, -1).join(', '), b: names.at(-1)! });
+}
 
 interface PaneWatch {
   below: number;
@@ -35,7 +41,7 @@ export class Announcer {
     panes.on('frame', () => this.#check());
     model.on('seeked', () => {
       this.#sync();
-      this.say(`At ${model.lab.time.toFixed(1)} s.`);
+      this.say(t('say.at', { t: num(model.lab.time, 1) }));
     });
   }
 
@@ -48,7 +54,7 @@ export class Announcer {
   #reset(): void {
     this.#sync();
     const lab = this.#model.lab;
-    this.say(`${lab.scenario.name} loaded: ${lab.n} drones, ${lab.panes.map((p) => shortName(p.protocol)).join(' and ')}.`);
+    this.say(t('say.loaded', { name: lab.scenario.name, drones: t('drones', { n: lab.n }), protocols: list(lab.panes.map((p) => shortName(p.protocol))) }));
   }
 
   /** Takes the run as it is now without announcing it (after a load or a jump). */
@@ -85,28 +91,34 @@ export class Announcer {
         const below = THRESHOLDS.filter((t) => m < t).length;
         if (below > w.below) {
           w.below = below;
-          out.push(`${name}: closest approach so far ${m.toFixed(1)} m${this.#pair(k, m)}.`);
+          out.push(t('say.closest', { name, d: num(m, 1), pair: this.#pair(k, m) }));
         }
       }
       const pairs = Number(r.possible_collisions);
       if (pairs > w.collisions) {
         w.collisions = pairs;
-        out.push(`${name}: possible collision, ${pairs} pair${pairs > 1 ? 's' : ''} within ${this.#model.params.metrics.collision_distance_m} m so far.`);
+        out.push(t('say.collision', { name, n: pairs, cd: this.#model.params.metrics.collision_distance_m }));
       }
       const newly = r.drones.flatMap((d, i) => (d.time_s !== null && !w.finished.has(i) ? [i] : []));
       for (const i of newly) w.finished.add(i);
       if (newly.length && lab.n <= MAX_NAMED_DRONES) {
-        for (const i of newly) out.push(`${name}: ${r.drones[i]!.id} finished at ${r.drones[i]!.time_s!.toFixed(1)} s.`);
-      } else if (newly.length) out.push(`${name}: ${w.finished.size} of ${lab.n} drones finished.`);
+        for (const i of newly) out.push(t('say.finished', { name, id: r.drones[i]!.id, t: num(r.drones[i]!.time_s, 1) }));
+      } else if (newly.length) out.push(t('say.finishedN', { name, n: w.finished.size, all: lab.n }));
     });
     if (lab.done && !this.#wasDone) {
       this.#wasDone = true;
       const parts = lab.panes.map((p) => {
         const r = p.report;
         const over = r?.overhead_s;
-        return `${shortName(p.protocol)} ${r?.completed ? 'completed' : 'did not complete'}${over !== null && over !== undefined ? `, overhead ${over.toFixed(1)} s` : ''}, minimum separation ${r?.min_separation_m?.toFixed(1) ?? '—'} m, ${r?.possible_collisions ?? 0} possible collisions`;
+        return t('say.summary', {
+          name: shortName(p.protocol),
+          done: t(r?.completed ? 'say.completed' : 'say.notCompleted'),
+          overhead: over !== null && over !== undefined ? t('say.overhead', { v: num(over, 1) }) : '',
+          min: num(r?.min_separation_m, 1),
+          collisions: Number(r?.possible_collisions ?? 0),
+        });
       });
-      out.push(`Run finished. ${parts.join('; ')}.`);
+      out.push(t('say.end', { parts: parts.join('; ') }));
     }
     if (out.length) this.say(out.join(' '));
   }
@@ -119,6 +131,6 @@ export class Announcer {
     for (let i = 0; i < f.n; i++) {
       if (Math.abs(f.nearest(i) - m) < 1e-6) ids.push(lab.ids[i]!);
     }
-    return ids.length === 2 ? ` between ${ids[0]} and ${ids[1]}` : '';
+    return ids.length === 2 ? t('say.pair', { a: ids[0]!, b: ids[1]! }) : '';
   }
 }

@@ -4,29 +4,36 @@
 // so it cannot drift from what the panes show.
 
 import { fillShortcuts } from '../controllers/keyboard';
+import { num, t } from '../i18n';
+import type { Params } from '../types';
 import type { LabModel } from '../model/lab';
 import { byId, canvas2d, el } from '../view/dom';
 import { drawIcon } from '../view/render/drones';
 import { drawField, lobeShapes } from '../view/render/fields';
 import { drawSafety } from '../view/render/safety';
-import { CATCH_STYLE, COLOURS, GROUND, VECTOR_STYLE } from '../view/render/style';
+import { CATCH_STYLE, COLOURS, GROUND, ISO_LEVELS, VECTOR_M_PER_MPS, VECTOR_STYLE } from '../view/render/style';
 import { arrow } from '../view/render/vectors';
 import { fillGlossary } from '../view/terms';
 
 /** localStorage key remembering that the overlay was dismissed. */
 export const INTRO_KEY = 'dffp-intro-seen';
 
-const ITEMS: [string, string][] = [
-  ['swatch-disc', 'Blue disc: full repulsion (γ = 1) out to fr_dist.'],
-  ['swatch-ring', 'Dashed blue ring: where the field ends, fr_dist + α.'],
-  ['swatch-lobe', 'Orange lobe (D-FFP): the iso-lines of γ(d)·F(θ) at 0.9, 0.6, 0.3 (filled) and 0.1: strong straight ahead, weak elsewhere.'],
-  ['swatch-safety', 'Thin circle: the 10 m collision distance; thick, dashed and marked ! while another drone is inside.'],
-  ['swatch-a', 'Vectors (tick "vectors", or select a drone): A attraction (dashed blue), R repulsion (red), C command (black), 3 m per m/s.'],
-  ['swatch-trail', 'Solid line behind a drone: its trail; dashed thin line: its route, circles its waypoints.'],
-  ['swatch-own', "Selected drone: a line to each drone it heard — solid orange if its own lobe caught it, long-dashed purple if the other's lobe did, dotted light blue for the omni floor, solid blue for FFP."],
-  ['swatch-white', 'White icon: a drone that does not avoid (it flies its route regardless).'],
-  ['swatch-band', 'Side view: altitude along the track; red band and dashed lines, the selected D-FFP drone\'s virtual floor and ceiling.'],
-];
+/** The legend's lines: a swatch class and its words, with the numbers in force (the collision
+ * distance, the iso-lines drawn, the vectors' scale). */
+function items(p: Params): [string, string][] {
+  const [a, b, c, d] = ISO_LEVELS.map((v) => num(v, 1));
+  return [
+    ['swatch-disc', t('legend.disc')],
+    ['swatch-ring', t('legend.ring')],
+    ['swatch-lobe', t('legend.lobe', { a: a!, b: b!, c: c!, d: d! })],
+    ['swatch-safety', t('legend.safety', { cd: p.metrics.collision_distance_m })],
+    ['swatch-a', t('legend.vectors', { k: VECTOR_M_PER_MPS })],
+    ['swatch-trail', t('legend.trail')],
+    ['swatch-own', t('legend.own')],
+    ['swatch-white', t('legend.white')],
+    ['swatch-band', t('legend.band')],
+  ];
+}
 
 /** Draws the legend's picture with the panes' own functions: a D-FFP drone with its field, its
  * trail and its vectors, hearing a non-avoiding drone in its lobe; and, enlarged, two drones
@@ -83,23 +90,25 @@ function drawSpecimen(canvas: HTMLCanvasElement, model: LabModel): void {
     ctx.fillText(text, tx, ty);
   };
   const tx = x + reach * scale + 40;
-  label(tx, 16, x + 88 * scale, y - 6, 'D-FFP lobe: γ·F iso-lines 0.9, 0.6, 0.3, 0.1');
-  label(tx, 32, x - p.dffp.fr_dist * scale * 0.6, y - p.dffp.fr_dist * scale * 0.7, 'full-repulsion disc, out to fr_dist');
-  label(tx, 48, x - reach * scale * 0.72, y - reach * scale * 0.7, 'dashed ring: the field ends, fr_dist + α');
-  label(tx, 64, x + 40 * scale, y, 'line to a drone it hears: its own lobe caught it');
-  label(tx, 80, ox + 6, oy - 6, 'white icon: does not avoid');
-  label(tx, 96, x - 10 * k, y - 3 * k, 'A attraction · R repulsion · C command');
-  label(tx, 112, x - h * 0.35, y + 14, 'its trail');
+  const [a, b, c, d] = ISO_LEVELS.map((v) => num(v, 1));
+  label(tx, 16, x + 88 * scale, y - 6, t('specimen.lobe', { a: a!, b: b!, c: c!, d: d! }));
+  label(tx, 32, x - p.dffp.fr_dist * scale * 0.6, y - p.dffp.fr_dist * scale * 0.7, t('specimen.disc'));
+  label(tx, 48, x - reach * scale * 0.72, y - reach * scale * 0.7, t('specimen.ring'));
+  label(tx, 64, x + 40 * scale, y, t('specimen.own'));
+  label(tx, 80, ox + 6, oy - 6, t('specimen.white'));
+  label(tx, 96, x - 10 * k, y - 3 * k, t('specimen.vectors'));
+  label(tx, 112, x - h * 0.35, y + 14, t('specimen.trail'));
   ctx.fillStyle = '#222';
-  ctx.fillText('10 m circles, another', ix - 54, iy - 30);
-  ctx.fillText('drone inside: !', ix - 54, iy + 40);
+  const cd = p.metrics.collision_distance_m;
+  ctx.fillText(t('specimen.inset1', { cd }), ix - 54, iy - 30);
+  ctx.fillText(t('specimen.inset2'), ix - 54, iy + 40);
 }
 
-function fillLegends(): void {
+function fillLegends(p: Params): void {
   for (const box of document.querySelectorAll<HTMLElement>('[data-legend]')) {
     box.replaceChildren(
       el('canvas', { class: 'specimen', 'aria-hidden': 'true' }),
-      el('ul', {}, ...ITEMS.map(([cls, text]) => el('li', {}, el('span', { class: `swatch ${cls}`, 'aria-hidden': 'true' }), text))),
+      el('ul', {}, ...items(p).map(([cls, text]) => el('li', {}, el('span', { class: `swatch ${cls}`, 'aria-hidden': 'true' }), text))),
     );
   }
 }
@@ -117,8 +126,8 @@ export class Help {
     this.#model = model;
     this.#dialog = byId<HTMLDialogElement>('help');
     this.#intro = byId('intro');
-    fillLegends();
-    fillShortcuts();
+    fillLegends(model.params);
+    fillShortcuts(model.params);
     fillGlossary(byId('glossary'));
     byId('help-open').addEventListener('click', () => this.open());
     byId('intro-close').addEventListener('click', () => this.dismissIntro());
@@ -131,7 +140,11 @@ export class Help {
       if (e.key === 'Escape' && !this.#intro.hidden) this.dismissIntro();
     });
     this.#dialog.addEventListener('close', () => byId('help-open').focus());
-    model.on('changed', () => redrawSpecimens(model));
+    model.on('changed', () => {
+      fillLegends(model.params);
+      fillShortcuts(model.params);
+      redrawSpecimens(model);
+    });
     let seen = false;
     try {
       seen = localStorage.getItem(INTRO_KEY) === '1';

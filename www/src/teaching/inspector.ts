@@ -3,6 +3,7 @@
 // core's breakdown (model/inspect.ts); the rows follow the run and stand still when it is paused.
 // A protocol this page has no breakdown for shows its command only.
 
+import { type Key, num, t } from '../i18n';
 import type { LabModel } from '../model/lab';
 import { STATUS, type Inspection } from '../types';
 import { byId } from '../view/dom';
@@ -21,6 +22,8 @@ const deg = (r: number) => `${f(r * DEG, 1)}°`;
 const vec = (v: readonly number[], d = 2) => `(${v.map((x) => f(x, d)).join(', ')})`;
 const len = (v: readonly number[]) => Math.hypot(...v);
 const optional = (v: number | null) => fixed(v, 3);
+/** A glossary term as a row's heading: the rows start in lower case. */
+const lower = (s: string) => s.charAt(0).toLocaleLowerCase() + s.slice(1);
 
 /** A table row: its heading, its value (HTML). */
 const tr = (h: string, d: string) => `<tr><th scope="row">${h}</th><td>${d}</td></tr>`;
@@ -29,13 +32,6 @@ function esc(s: string): string {
   return s.replace(/[&<>"]/g, (c) => ({ '&': '&amp;', '<': '&lt;', '>': '&gt;', '"': '&quot;' })[c]!);
 }
 
-const STATUS_TEXT: Record<string, string> = {
-  waiting: 'is waiting to depart: it hovers and takes no avoidance step yet.',
-  landing: 'has reached its last waypoint and is landing straight down.',
-  landed: 'has landed: it is no longer an obstacle.',
-  hovering: 'has reached its last waypoint and hovers there.',
-  flying: 'has no control step to show yet.',
-};
 
 /** Why there is no step to show, in words. */
 export function noStepText(model: LabModel, pane: number, drone: number): string {
@@ -43,22 +39,23 @@ export function noStepText(model: LabModel, pane: number, drone: number): string
   const p = lab.panes[pane];
   const id = lab.ids[drone] ?? String(drone);
   if (!p) return '';
-  if (lab.held?.index === drone) return `${id} is held: a held drone takes no control step. Let go to see it decide again.`;
+  if (lab.held?.index === drone) return t('ins.held', { id });
   const code = drone < p.n ? p.frame.status(drone) : undefined;
   const name = Object.entries(STATUS).find(([, v]) => v === code)?.[0].toLowerCase() ?? 'flying';
-  return `${id} ${STATUS_TEXT[name] ?? STATUS_TEXT.flying}`;
+  const known = ['waiting', 'landing', 'landed', 'hovering'].includes(name) ? name : 'flying';
+  return t(`ins.status.${known}` as Key, { id });
 }
 
 function rows(ins: Inspection): string {
   const e = ins.explanation;
   const dffp = e.protocol === 'dffp';
   const head =
-    `<table class="steps"><caption class="sr-only">${esc(ins.id)}: its own state</caption><tbody>` +
-    tr('position', `${vec(e.pos)} m`) +
-    tr(termHtml('heading', 'heading'), deg(e.heading)) +
-    tr('target (waypoint)', `${vec(e.target)} m, ${f(e.to_target_m)} m away`) +
-    tr(termHtml('β', 'beta'), `${e.beta} <span class="why">(${e.beta === 1 ? 'beyond' : 'inside'} ${termHtml('t_dist', 't_dist')}: ${e.beta === 1 ? 'full' : 'half'} pull)</span>`) +
-    tr('attraction', `${vec(e.attraction)} m/s, ${f(len(e.attraction))} m/s`) +
+    `<table class="steps"><caption class="sr-only">${esc(t('ins.own', { id: ins.id }))}</caption><tbody>` +
+    tr(t('ins.position'), `${vec(e.pos)} m`) +
+    tr(termHtml(lower(t('term.heading')), 'heading'), deg(e.heading)) +
+    tr(t('ins.target'), `${vec(e.target)} m, ${t('ins.away', { v: f(e.to_target_m) })}`) +
+    tr(termHtml('β', 'beta'), `${num(e.beta, Number.isInteger(e.beta) ? 0 : 1)} <span class="why">(${t(e.beta === 1 ? 'ins.beyond' : 'ins.inside')} ${termHtml('t_dist', 't_dist')}: ${t(e.beta === 1 ? 'ins.full' : 'ins.half')})</span>`) +
+    tr(t('ins.attraction'), `${vec(e.attraction)} m/s, ${f(len(e.attraction))} m/s`) +
     `</tbody></table>`;
   let obstacles = '';
   if (e.obstacles.length > 0) {
@@ -68,47 +65,47 @@ function rows(ins: Inspection): string {
       `<tr><th scope="row">${label}${unit ? ` <span class="unit">${unit}</span>` : ''}</th>${cells.map((c) => `<td>${c}</td>`).join('')}</tr>`;
     const o = e.obstacles;
     obstacles =
-      `<div class="scroll"><table class="obstacles"><caption>What it heard (one column per drone)</caption>` +
-      `<thead><tr><th scope="col">obstacle</th>${th}</tr></thead><tbody>` +
-      row(cols.some((b) => b.track) ? 'position (tracked)' : 'heard position', o.map((t) => vec(t.pos, 1)), 'm') +
-      row('heard heading', o.map((t) => deg(t.heading))) +
-      row('beacon age', cols.map((b) => f(b.age_s)), 's') +
-      row('beacon noise', cols.map((b) => vec(b.noise)), 'm') +
+      `<div class="scroll"><table class="obstacles"><caption>${t('ins.heard')}</caption>` +
+      `<thead><tr><th scope="col">${t('ins.obstacle')}</th>${th}</tr></thead><tbody>` +
+      row(t(cols.some((b) => b.track) ? 'ins.posTracked' : 'ins.heardPos'), o.map((x) => vec(x.pos, 1)), 'm') +
+      row(t('ins.heardHeading'), o.map((x) => deg(x.heading))) +
+      row(t('ins.beaconAge'), cols.map((b) => f(b.age_s)), 's') +
+      row(t('ins.beaconNoise'), cols.map((b) => vec(b.noise)), 'm') +
       (cols.some((b) => b.track)
-        ? row('beacon position', cols.map((b) => (b.track ? vec(b.track.heard_pos, 1) : '')), 'm') +
-          row('tracked velocity', cols.map((b) => (b.track ? vec(b.track.vel) : '')), 'm/s') +
-          row('tracked σ (position, velocity)', cols.map((b) => (b.track ? `${f(b.track.pos_sigma_m)} m, ${f(b.track.vel_sigma_m_s)} m/s` : '')))
+        ? row(t('ins.beaconPos'), cols.map((b) => (b.track ? vec(b.track.heard_pos, 1) : '')), 'm') +
+          row(t('ins.trackedVel'), cols.map((b) => (b.track ? vec(b.track.vel) : '')), 'm/s') +
+          row(t('ins.trackedSigma'), cols.map((b) => (b.track ? `${f(b.track.pos_sigma_m)} m, ${f(b.track.vel_sigma_m_s)} m/s` : '')))
         : '') +
-      row('distance d', o.map((t) => f(t.distance)), 'm') +
-      row('γ(d)', o.map((t) => f(t.gamma, 3))) +
-      row('θ from its heading', o.map((t) => deg(t.theta_self))) +
-      row('θ from theirs', o.map((t) => deg(t.theta_other))) +
+      row(t('ins.distance'), o.map((x) => f(x.distance)), 'm') +
+      row('γ(d)', o.map((x) => f(x.gamma, 3))) +
+      row(t('ins.thetaSelf'), o.map((x) => deg(x.theta_self))) +
+      row(t('ins.thetaOther'), o.map((x) => deg(x.theta_other))) +
       (dffp
-        ? row('F1 (its lobe)', o.map((t) => optional(t.f1))) +
-          row('F2 (their lobe)', o.map((t) => optional(t.f2))) +
-          row('max(F1, F2)', o.map((t) => optional(t.f_max))) +
-          row('z reduction', o.map((t) => optional(t.z_factor)))
+        ? row(t('ins.f1'), o.map((x) => optional(x.f1))) +
+          row(t('ins.f2'), o.map((x) => optional(x.f2))) +
+          row('max(F1, F2)', o.map((x) => optional(x.f_max))) +
+          row(t('ins.zReduction'), o.map((x) => optional(x.z_factor)))
         : '') +
-      row(termHtml('strength', 'strength'), o.map((t) => f(t.strength, 3))) +
-      row('caught by', o.map((t) => `<span class="catch catch-${t.catch}">${CATCH_STYLE[t.catch].label}</span>`)) +
-      row('push', o.map((t) => `${vec(t.push)}<br>${f(len(t.push))}`), 'm/s') +
+      row(termHtml(lower(t('term.strength')), 'strength'), o.map((x) => f(x.strength, 3))) +
+      row(t('ins.caught'), o.map((x) => `<span class="catch catch-${x.catch}">${CATCH_STYLE[x.catch].label}</span>`)) +
+      row(t('ins.push'), o.map((x) => `${vec(x.push)}<br>${f(len(x.push))}`), 'm/s') +
       `</tbody></table></div>`;
   } else {
-    obstacles = `<p class="why">It heard no drone within the field's reach${ins.heard_beyond ? ` (${ins.heard_beyond} further away, pushing nothing)` : ''}: no repulsion.</p>`;
+    obstacles = `<p class="why">${ins.heard_beyond ? t('ins.noneBeyond', { n: ins.heard_beyond }) : t('ins.none')}</p>`;
   }
-  const beyond = e.obstacles.length > 0 && ins.heard_beyond > 0 ? `<p class="why">${ins.heard_beyond} more heard beyond the field's reach: they push nothing.</p>` : '';
+  const beyond = e.obstacles.length > 0 && ins.heard_beyond > 0 ? `<p class="why">${t('ins.more', { n: ins.heard_beyond })}</p>` : '';
   const max = ins.input.params.max_speed ?? 10;
   const tail =
-    `<table class="steps"><caption class="sr-only">The sum, the clamp, the command</caption><tbody>` +
-    tr('repulsion (sum of pushes)', `${vec(e.repulsion)} m/s, ${f(len(e.repulsion))} m/s <span class="why">(strength × gain × max speed = × ${f(e.push_scale, 1)} m/s)</span>`) +
-    tr('attraction + repulsion', `${vec(e.sum)} m/s, ${f(e.sum_speed)} m/s`) +
-    tr('clamp', e.clamped ? `longer than ${f(max, 1)} m/s: scaled down to it` : `within ${f(max, 1)} m/s: kept`) +
-    tr('command', `<b>${vec(e.command)} m/s</b>, ${f(len(e.command))} m/s`) +
-    tr(termHtml('yaw', 'yaw'), deg(e.yaw)) +
+    `<table class="steps"><caption class="sr-only">${t('ins.sum')}</caption><tbody>` +
+    tr(t('ins.repulsion'), `${vec(e.repulsion)} m/s, ${f(len(e.repulsion))} m/s <span class="why">(${t('ins.scale', { v: f(e.push_scale, 1) })})</span>`) +
+    tr(t('ins.attRep'), `${vec(e.sum)} m/s, ${f(e.sum_speed)} m/s`) +
+    tr(t('ins.clamp'), t(e.clamped ? 'ins.clamped' : 'ins.kept', { v: f(max, 1) })) +
+    tr(t('ins.command'), `<b>${vec(e.command)} m/s</b>, ${f(len(e.command))} m/s`) +
+    tr(termHtml(lower(t('term.yaw')), 'yaw'), deg(e.yaw)) +
     (dffp
-      ? tr('virtual floor / ceiling', `${f(e.limits_before.floor, 1)} / ${f(e.limits_before.ceiling, 1)} m before → ${f(e.limits_after.floor, 1)} / ${f(e.limits_after.ceiling, 1)} m after`) +
-        tr('z reduction', e.z_reduction === null ? 'none (the vertical pushes are kept)' : `× ${f(e.z_reduction, 3)} on every vertical push`) +
-        tr('lobe half-width', e.lobe_half_width === null ? '—' : deg(e.lobe_half_width))
+      ? tr(t('ins.limits'), t('ins.limitsValue', { f0: f(e.limits_before.floor, 1), c0: f(e.limits_before.ceiling, 1), f1: f(e.limits_after.floor, 1), c1: f(e.limits_after.ceiling, 1) })) +
+        tr(t('ins.zReduction'), e.z_reduction === null ? t('ins.zNone') : t('ins.zFactor', { v: f(e.z_reduction, 3) })) +
+        tr(t('ins.halfWidth'), e.lobe_half_width === null ? '—' : deg(e.lobe_half_width))
       : '') +
     `</tbody></table>`;
   return head + obstacles + beyond + tail;
@@ -154,7 +151,7 @@ export class Inspector {
     const out = this.#body.querySelector<HTMLElement>('[data-copied]');
     try {
       await navigator.clipboard.writeText(line);
-      if (out) out.textContent = 'Copied: paste it into `dffp step`.';
+      if (out) out.textContent = t('ins.copied');
     } catch {
       if (out) out.textContent = line;
     }
@@ -171,7 +168,7 @@ export class Inspector {
     this.#lastKey = key;
     this.#lastAt = now;
     if (i === null) {
-      this.#body.innerHTML = `<p class="why">Click or tap a drone in either pane (or Tab to it) to see its control step: what it heard, how hard each obstacle pushed and why, and the command it flies.</p>`;
+      this.#body.innerHTML = `<p class="why">${t('ins.pick')}</p>`;
       return;
     }
     const panes = m.lab.panes;
@@ -182,19 +179,20 @@ export class Inspector {
       .join('');
     const id = m.lab.ids[i] ?? String(i);
     let html =
-      `<div class="inspector-head"><b>${esc(id)}</b> in <span role="group" aria-label="Pane to inspect">${switcher}</span>` +
-      ` <button type="button" data-deselect aria-label="Stop inspecting">✕</button></div>`;
+      `<div class="inspector-head"><b>${esc(id)}</b> ${t('ins.in')} <span role="group" aria-label="${t('ins.paneGroup')}">${switcher}</span>` +
+      ` <button type="button" data-deselect aria-label="${t('ins.stop')}">✕</button></div>`;
     if (!ins) {
       html += `<p class="why">${esc(noStepText(m, k, i))}</p>`;
     } else if (ins.explanation.protocol !== 'ffp' && ins.explanation.protocol !== 'dffp' && ins.explanation.protocol !== 'none') {
-      html += `<p class="why">The breakdown is not available for this protocol (${esc(protocol)}). Its command: ${vec(ins.output.command)} m/s.</p>`;
+      html += `<p class="why">${t('ins.noBreakdown', { p: esc(protocol), v: vec(ins.output.command) })}</p>`;
     } else {
-      const held = ins.held ? ' (held now: this was its last step before)' : '';
+      const held = ins.held ? t('ins.heldNow') : '';
       // The step shown is the last one taken (every control period), so its time is said beside
       // the panes' clock, which reads the same time as the metrics and the time slider.
-      html += `<p class="when">Last control step at t = ${f(ins.time_s)} s (the panes: ${f(m.lab.time)} s)${held}, ${esc(shortName(ins.explanation.protocol))}${ins.explanation.protocol === 'none' ? ': it does not avoid, attraction only' : ''}.</p>`;
+      const none = ins.explanation.protocol === 'none' ? t('ins.noneAvoid') : '';
+      html += `<p class="when">${t('ins.when', { t: f(ins.time_s), now: f(m.lab.time), held, p: esc(shortName(ins.explanation.protocol)), none })}</p>`;
       html += rows(ins);
-      html += `<p><button type="button" data-copy-step>Copy as a <code>dffp step</code> line</button> <span data-copied role="status"></span></p>`;
+      html += `<p><button type="button" data-copy-step>${t('ins.copy', { cmd: '<code>dffp step</code>' })}</button> <span data-copied role="status"></span></p>`;
     }
     this.#body.innerHTML = html;
   }

@@ -9,6 +9,7 @@
 
 import uPlot from 'uplot';
 import { core } from '../core';
+import { num, t } from '../i18n';
 import type { LabModel } from '../model/lab';
 import { LAW, type Inspection } from '../types';
 import { byId, canvas2d } from './dom';
@@ -161,12 +162,12 @@ export class LawPlots {
     const opts: uPlot.Options = {
       ...this.#size(),
       scales: { x: { time: false }, y: { range: [0, 1.05] } },
-      axes: [{ label: 'distance d, m' }, { label: 'γ(d)' }],
+      axes: [{ label: t('law.axisD') }, { label: 'γ(d)' }],
       series: [
         { label: 'd', value: (_u, v) => fixed(v, 0, ' m') },
         { label: 'FFP γ', stroke: OI.blue, width: 2, value: (_u, v) => fixed(v, 2) },
         { label: 'D-FFP γ', stroke: OI.orange, width: 2, dash: [8, 3], value: (_u, v) => fixed(v, 2) },
-        { label: 'D-FFP off-lobe', stroke: OI.sky, width: 2, dash: [2, 3], value: (_u, v) => fixed(v, 2) },
+        { label: t('law.offLobe'), stroke: OI.sky, width: 2, dash: [2, 3], value: (_u, v) => fixed(v, 2) },
       ],
       // Names only: values at the cursor would read "—" most of the time.
       legend: { show: true, live: false },
@@ -203,13 +204,11 @@ export class LawPlots {
     const { max_speed, repulsion_gain } = this.#model.params.control;
     const max = max_speed * repulsion_gain;
     byId('polar-caption').textContent =
-      `Orange: D-FFP's F(θ) round the heading (up). Lobe half-width π/(2·dir_factor) = ${(c.halfWidth * DEG).toFixed(1)}°; ` +
-      `outside it the omni floor dir_ratio = ${c.floor.toFixed(2)}, at most ${(c.floor * max).toFixed(1)} m/s of push. Blue circle: FFP, 1 in every direction.` +
-      (this.dots.length ? ' Dots: the obstacles the inspected drone heard (filled: from its heading, F1; ring: from theirs, F2).' : '');
+      t('law.polar', { hw: num(c.halfWidth * DEG, 1), floor: num(c.floor, 2), push: num(c.floor * max, 1) }) + (this.dots.length ? t('law.polarDots') : '');
+    // The distances as the core gives them, shortest decimal (120.5, 40), in the page's sign.
+    const d = (v: number) => num(v, Number.isInteger(v) ? 0 : (String(v).split('.')[1]?.length ?? 0));
     byId('gamma-caption').textContent =
-      `γ = 1 up to fr_dist (FFP ${c.full[0]} m, D-FFP ${c.full[1]} m), then falls to 0 at fr_dist + α (${c.reach[0]} m, ${c.reach[1]} m, dashed). ` +
-      `Light blue: D-FFP outside both lobes, dir_ratio·γ.` +
-      (this.dots.length ? ' Dots: each heard obstacle at its distance; squares: its D-FFP strength γ·max(F1, F2).' : '');
+      t('law.gamma', { f0: d(c.full[0]), f1: d(c.full[1]), r0: d(c.reach[0]), r1: d(c.reach[1]) }) + (this.dots.length ? t('law.gammaDots') : '');
   }
 
   /** The polar plot's centre and unit radius, CSS px in its canvas. */
@@ -243,7 +242,7 @@ export class LawPlots {
       ctx.arc(cx, cy, r * R, 0, 2 * Math.PI);
       ctx.stroke();
       ctx.fillStyle = '#777';
-      ctx.fillText(r.toFixed(1), cx + r * R * 0.71 + 2, cy + r * R * 0.71 + 10);
+      ctx.fillText(num(r, 1), cx + r * R * 0.71 + 2, cy + r * R * 0.71 + 10);
     }
     // FFP: 1 in every direction.
     ctx.strokeStyle = OI.blue;
@@ -289,9 +288,9 @@ export class LawPlots {
     ctx.setLineDash([]);
     ctx.fillStyle = '#333';
     const edge = at(c.halfWidth, 0.7);
-    ctx.fillText(`±${(c.halfWidth * DEG).toFixed(1)}° (lobe)`, edge.x + 8, edge.y);
-    ctx.fillText(`floor ${c.floor.toFixed(2)}`, cx + c.floor * R + 3, cy + 12);
-    ctx.fillText('heading ↑', cx - 70, cy - R - 4);
+    ctx.fillText(t('law.lobe', { hw: num(c.halfWidth * DEG, 1) }), edge.x + 8, edge.y);
+    ctx.fillText(t('law.floor', { v: num(c.floor, 2) }), cx + c.floor * R + 3, cy + 12);
+    ctx.fillText(t('law.heading'), cx - 70, cy - R - 4);
     // The inspected drone's obstacles.
     for (const d of this.dots) {
       const p = at(d.angle, d.value);
