@@ -1,18 +1,61 @@
 //! One error type for every bad input: a single line that names the field and the problem.
 
+use serde::Serialize;
 use std::fmt;
+use ts_rs::TS;
 
 /// A user-facing error: one line, naming the file, field or line and what is wrong with it.
 ///
 /// The command line prints it after `error: ` and exits with code 2; the browser throws it as a
-/// JavaScript `Error` with the same message.
+/// JavaScript `Error` with the same message, and with its [`Detail`] when it has one, so that a
+/// page in another language can word it (the message itself stays English, as the CLI's).
 #[derive(Debug, Clone, PartialEq, Eq)]
-pub struct Error(String);
+pub struct Error {
+    message: String,
+    kind: Option<Problem>,
+}
+
+/// The kinds of a checked number's error, a stable code for each of the message's fixed
+/// wordings (`must be between {lo} and {hi} (got {v})`), so that a caller can word the same
+/// error in another language from the message's field path and numbers.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, TS)]
+#[serde(rename_all = "snake_case")]
+pub enum Problem {
+    /// `must be a finite number (got V)`.
+    NotFinite,
+    /// `must be greater than 0 (got V)`.
+    NotPositive,
+    /// `must be 0 or more (got V)`.
+    Negative,
+    /// `must be between LO and HI (got V)`.
+    OutOfRange,
+    /// `must be above OTHER = BOUND (got V)`.
+    NotAbove,
+    /// `no such parameter`.
+    NoSuchParameter,
+}
+
+impl Problem {
+    /// The code the page looks its wording up by (`out_of_range`).
+    pub fn code(self) -> &'static str {
+        match self {
+            Problem::NotFinite => "not_finite",
+            Problem::NotPositive => "not_positive",
+            Problem::Negative => "negative",
+            Problem::OutOfRange => "out_of_range",
+            Problem::NotAbove => "not_above",
+            Problem::NoSuchParameter => "no_such_parameter",
+        }
+    }
+}
 
 impl Error {
     /// An error with a free-form message.
     pub fn new(message: impl Into<String>) -> Self {
-        Error(one_line(&message.into()))
+        Error {
+            message: one_line(&message.into()),
+            kind: None,
+        }
     }
 
     /// An error about one named field, e.g. `dffp.fr_dist: must be > 0 (got -1)`.
@@ -20,14 +63,32 @@ impl Error {
         Error::new(format!("{field}: {problem}"))
     }
 
+    /// An error about one named field with a problem of a known kind, `problem` its words
+    /// (the kind's fixed wording with the numbers in): the same message as [`Error::field`],
+    /// and the kind's code ([`Error::kind`]).
+    pub fn checked(field: &str, kind: Problem, problem: impl fmt::Display) -> Self {
+        Error {
+            message: one_line(&format!("{field}: {problem}")),
+            kind: Some(kind),
+        }
+    }
+
     /// The same error with a prefix naming where it came from (a file name, `stdin line 3`).
     pub fn context(self, what: impl fmt::Display) -> Self {
-        Error(format!("{what}: {}", self.0))
+        Error {
+            message: format!("{what}: {}", self.message),
+            kind: self.kind,
+        }
     }
 
     /// The message, without any `error:` prefix.
     pub fn message(&self) -> &str {
-        &self.0
+        &self.message
+    }
+
+    /// The kind of a checked number's error, or None for any other.
+    pub fn kind(&self) -> Option<Problem> {
+        self.kind
     }
 }
 
@@ -38,7 +99,7 @@ fn one_line(s: &str) -> String {
 
 impl fmt::Display for Error {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(&self.0)
+        f.write_str(&self.message)
     }
 }
 
@@ -72,8 +133,9 @@ pub fn finite(field: &str, v: f64) -> Result<f64> {
     if v.is_finite() {
         Ok(v)
     } else {
-        Err(Error::field(
+        Err(Error::checked(
             field,
+            Problem::NotFinite,
             format!("must be a finite number (got {v})"),
         ))
     }
@@ -85,8 +147,9 @@ pub(crate) fn positive(field: &str, v: f64) -> Result<f64> {
     if v > 0.0 {
         Ok(v)
     } else {
-        Err(Error::field(
+        Err(Error::checked(
             field,
+            Problem::NotPositive,
             format!("must be greater than 0 (got {v})"),
         ))
     }
@@ -98,7 +161,11 @@ pub(crate) fn non_negative(field: &str, v: f64) -> Result<f64> {
     if v >= 0.0 {
         Ok(v)
     } else {
-        Err(Error::field(field, format!("must be 0 or more (got {v})")))
+        Err(Error::checked(
+            field,
+            Problem::Negative,
+            format!("must be 0 or more (got {v})"),
+        ))
     }
 }
 
@@ -108,9 +175,52 @@ pub(crate) fn in_range(field: &str, v: f64, lo: f64, hi: f64) -> Result<f64> {
     if (lo..=hi).contains(&v) {
         Ok(v)
     } else {
-        Err(Error::field(
+        Err(Error::checked(
             field,
+            Problem::OutOfRange,
             format!("must be between {lo} and {hi} (got {v})"),
         ))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::params::Params;
+
+    #[test]
+    fn a_checked_number_error_carries_its_kind_with_the_same_message() {
+        let mut p = Params::default();
+        p.dffp.fr_dist = -5.0;
+        let e = p.validate().map_err(|e| e.context("params")).unwrap_err();
+        assert_eq!(
+            e.message(),
+            "params: dffp.fr_dist: must be greater than 0 (got -5)"
+        );
+        assert_eq!(e.kind(), Some(Problem::NotPositive));
+        let e = in_range("dffp.dir_ratio", 1.5, 0.0, 1.0).unwrap_err();
+        assert_eq!(
+            e.message(),
+            "dffp.dir_ratio: must be between 0 and 1 (got 1.5)"
+        );
+        assert_eq!(e.kind().map(Problem::code), Some("out_of_range"));
+        let e = Params::default().get("dffp.nope").unwrap_err();
+        assert_eq!(
+            (e.message(), e.kind()),
+            (
+                "dffp.nope: no such parameter",
+                Some(Problem::NoSuchParameter)
+            )
+        );
+        assert_eq!(
+            finite("x", f64::NAN).unwrap_err().kind(),
+            Some(Problem::NotFinite)
+        );
+        assert_eq!(
+            non_negative("x", -1.0).unwrap_err().kind(),
+            Some(Problem::Negative)
+        );
+        // A free-form error has no kind: the page shows the core's words as they are.
+        assert!(Error::new("trailing characters").kind().is_none());
     }
 }

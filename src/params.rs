@@ -18,7 +18,7 @@
 //! and takes its default when absent, so an old or partial file still loads, and an unknown
 //! field is an error so that a typo never silently does nothing.
 
-use crate::error::{finite, in_range, parse_json, Error, Result};
+use crate::error::{finite, in_range, parse_json, Error, Problem, Result};
 use declare::{declare_params, Slot};
 use serde::Serialize;
 use ts_rs::TS;
@@ -415,7 +415,7 @@ impl Params {
         self.clone()
             .number(path)
             .map(|v| *v)
-            .ok_or_else(|| Error::field(path, "no such parameter"))
+            .ok_or_else(|| Error::checked(path, Problem::NoSuchParameter, "no such parameter"))
     }
 
     /// Sets one parameter by its dotted path and checks the result; on error `self` is unchanged.
@@ -424,7 +424,8 @@ impl Params {
         let mut next = self.clone();
         *next
             .number(path)
-            .ok_or_else(|| Error::field(path, "no such parameter"))? = value;
+            .ok_or_else(|| Error::checked(path, Problem::NoSuchParameter, "no such parameter"))? =
+            value;
         next.validate()?;
         *self = next;
         Ok(())

@@ -32,11 +32,21 @@ use serde::Serialize;
 use std::sync::atomic::{AtomicBool, Ordering};
 use wasm_bindgen::prelude::*;
 
-fn js_err(e: Error) -> JsError {
-    JsError::new(e.message())
+/// The error as a JavaScript `Error` with the core's English message and its `kind`: the code
+/// of a checked number's error (`out_of_range`), or null for any other, from which the page
+/// words it in its language.
+fn js_err(e: Error) -> JsValue {
+    let out = js_sys::Error::new(e.message());
+    // Always set (null without one), so that the page tells the core's errors from its own.
+    let kind = e
+        .kind()
+        .map_or(JsValue::NULL, |k| JsValue::from_str(k.code()));
+    // Setting a field of a fresh Error object cannot fail.
+    let _ = js_sys::Reflect::set(&out, &JsValue::from_str("kind"), &kind);
+    out.into()
 }
 
-fn json_text(v: &JsValue, what: &str) -> Result<String, JsError> {
+fn json_text(v: &JsValue, what: &str) -> Result<String, JsValue> {
     if v.is_undefined() || v.is_function() || v.is_symbol() {
         return Err(js_err(Error::new(format!(
             "{what}: missing or not a JSON value"
@@ -47,7 +57,7 @@ fn json_text(v: &JsValue, what: &str) -> Result<String, JsError> {
     Ok(text.into())
 }
 
-fn from_js<T: DeserializeOwned>(v: JsValue, what: &str) -> Result<T, JsError> {
+fn from_js<T: DeserializeOwned>(v: JsValue, what: &str) -> Result<T, JsValue> {
     parse_json(&json_text(&v, what)?).map_err(|e| js_err(e.context(what)))
 }
 
@@ -67,7 +77,7 @@ fn object(fields: &[(&str, &JsValue)]) -> JsValue {
     out.into()
 }
 
-fn params_from(v: JsValue) -> Result<Params, JsError> {
+fn params_from(v: JsValue) -> Result<Params, JsValue> {
     if v.is_undefined() || v.is_null() {
         return Ok(Params::default());
     }
@@ -76,7 +86,7 @@ fn params_from(v: JsValue) -> Result<Params, JsError> {
     Ok(p)
 }
 
-fn seed_from(v: Option<f64>) -> Result<Option<u64>, JsError> {
+fn seed_from(v: Option<f64>) -> Result<Option<u64>, JsValue> {
     v.map(seed_from_f64).transpose().map_err(js_err)
 }
 
@@ -125,7 +135,7 @@ pub fn get_scenario(
     seed: Option<f64>,
     area: Option<String>,
     density: Option<f64>,
-) -> Result<JsValue, JsError> {
+) -> Result<JsValue, JsValue> {
     let seed = seed_from(seed)?.unwrap_or(crate::scenario::random::DEFAULT_SEED);
     let area = Area::of(area.as_deref(), density).map_err(js_err)?;
     let s = resolve(
@@ -141,7 +151,7 @@ pub fn get_scenario(
 /// A scenario from a `dffp-scenario/1` JSON file's text (a file the user opened or dropped),
 /// exactly as `dffp run --scenario FILE.json` reads it.
 #[wasm_bindgen(js_name = scenarioFromJsonFile)]
-pub fn scenario_from_json_file(file_name: &str, text: &str) -> Result<JsValue, JsError> {
+pub fn scenario_from_json_file(file_name: &str, text: &str) -> Result<JsValue, JsValue> {
     from_json_file(file_name, text)
         .map(|s| to_js(&s))
         .map_err(js_err)
@@ -158,7 +168,7 @@ struct PlacemarkIn {
 /// A scenario from a KML file's placemarks `[{name, coordinates}]`, read by the browser's XML
 /// parser (www/src/io/kml.ts): the same projection and names as `dffp run --scenario FILE.kml`.
 #[wasm_bindgen(js_name = scenarioFromPlacemarks)]
-pub fn scenario_from_placemarks(file_name: &str, placemarks: JsValue) -> Result<JsValue, JsError> {
+pub fn scenario_from_placemarks(file_name: &str, placemarks: JsValue) -> Result<JsValue, JsValue> {
     let list: Vec<PlacemarkIn> = from_js(placemarks, file_name)?;
     let list: Vec<Placemark> = list
         .into_iter()
@@ -174,7 +184,7 @@ pub fn scenario_from_placemarks(file_name: &str, placemarks: JsValue) -> Result<
 
 /// Checks a scenario object and returns it with its defaults filled in.
 #[wasm_bindgen(js_name = checkScenario)]
-pub fn check_scenario(scenario: JsValue) -> Result<JsValue, JsError> {
+pub fn check_scenario(scenario: JsValue) -> Result<JsValue, JsValue> {
     let s: Scenario = from_js(scenario, "scenario")?;
     s.validate().map_err(|e| js_err(e.context("scenario")))?;
     Ok(to_js(&s))
@@ -182,14 +192,14 @@ pub fn check_scenario(scenario: JsValue) -> Result<JsValue, JsError> {
 
 /// Checks a parameters object and returns it with its defaults filled in.
 #[wasm_bindgen(js_name = checkParams)]
-pub fn check_params(params: JsValue) -> Result<JsValue, JsError> {
+pub fn check_params(params: JsValue) -> Result<JsValue, JsValue> {
     params_from(params).map(|p| to_js(&p))
 }
 
 /// One iso-line of the D-FFP field for `params`, in the drone's frame (x right, y forward, m),
 /// flattened as [x0, y0, x1, y1, ...]; at most 4096 samples whatever is asked.
 #[wasm_bindgen(js_name = isoLine)]
-pub fn iso_line_js(level: f64, params: JsValue, samples: u32) -> Result<Vec<f64>, JsError> {
+pub fn iso_line_js(level: f64, params: JsValue, samples: u32) -> Result<Vec<f64>, JsValue> {
     let p = params_from(params)?;
     Ok(iso_line(level, &p.dffp, samples.min(4096) as usize)
         .into_iter()
@@ -201,14 +211,14 @@ pub fn iso_line_js(level: f64, params: JsValue, samples: u32) -> Result<Vec<f64>
 /// core's own functions (`samples` points each, at most 2048), as a flat record (`LAW` in the
 /// generated types).
 #[wasm_bindgen(js_name = lawCurves)]
-pub fn law_curves_js(params: JsValue, samples: u32) -> Result<Vec<f64>, JsError> {
+pub fn law_curves_js(params: JsValue, samples: u32) -> Result<Vec<f64>, JsValue> {
     let p = params_from(params)?;
     Ok(law_curves(&p, samples.clamp(8, 2048) as usize))
 }
 
 /// `dffp run --json` in the browser: the same object, the same numbers.
 #[wasm_bindgen]
-pub fn run(request: JsValue) -> Result<JsValue, JsError> {
+pub fn run(request: JsValue) -> Result<JsValue, JsValue> {
     let r = parse_request(&json_text(&request, "run")?).map_err(js_err)?;
     r.execute().map(|rep| to_js(&rep)).map_err(js_err)
 }
@@ -216,7 +226,7 @@ pub fn run(request: JsValue) -> Result<JsValue, JsError> {
 /// The no-avoidance run of a scenario object: `{time_s, conflicts}` (time null if even that
 /// does not complete).
 #[wasm_bindgen(js_name = baseline)]
-pub fn baseline_js(scenario: JsValue, params: JsValue, seed: f64) -> Result<JsValue, JsError> {
+pub fn baseline_js(scenario: JsValue, params: JsValue, seed: f64) -> Result<JsValue, JsValue> {
     let s: Scenario = from_js(scenario, "scenario")?;
     let p = params_from(params)?;
     let seed = seed_from_f64(seed).map_err(js_err)?;
@@ -226,7 +236,7 @@ pub fn baseline_js(scenario: JsValue, params: JsValue, seed: f64) -> Result<JsVa
 /// `dffp.run`'s request flown (`result` is `dffp run --json`'s object, with its own baseline)
 /// with its runs CSV records (`csv`, UTF-8 bytes: the page decodes them): the lab's runs export.
 #[wasm_bindgen(js_name = runRecords)]
-pub fn run_records(request: JsValue) -> Result<JsValue, JsError> {
+pub fn run_records(request: JsValue) -> Result<JsValue, JsValue> {
     let r = parse_request(&json_text(&request, "run")?)
         .and_then(|q| q.resolve())
         .map_err(js_err)?;
@@ -242,7 +252,7 @@ pub fn run_records(request: JsValue) -> Result<JsValue, JsError> {
 /// `GRID_AXES` order): what a sweep row's runs flew, to open one in the lab or load its setting
 /// into the sliders.
 #[wasm_bindgen(js_name = applySetting)]
-pub fn apply_setting(params: JsValue, setting: Vec<f64>) -> Result<JsValue, JsError> {
+pub fn apply_setting(params: JsValue, setting: Vec<f64>) -> Result<JsValue, JsValue> {
     let p = params_from(params)?;
     let s = Setting::from_values(&setting).map_err(js_err)?;
     Ok(to_js(&s.apply(&p)))
@@ -295,7 +305,7 @@ impl Ranked for Sent {
 
 /// `output` with its results in place: the one list of nulls in it (the whole object for plain
 /// runs) becomes `results` in that order.
-fn place(output: JsValue, results: js_sys::Array) -> Result<JsValue, JsError> {
+fn place(output: JsValue, results: js_sys::Array) -> Result<JsValue, JsValue> {
     if output.is_array() {
         return Ok(results.into());
     }
@@ -322,7 +332,7 @@ impl Experiment {
     /// protocols}` (any left out), as `Plan::new` reads them. A bad one throws the core's
     /// message after the kind (`table: seeds: must be ...`).
     #[wasm_bindgen(constructor)]
-    pub fn new(kind: &str, options: JsValue) -> Result<Experiment, JsError> {
+    pub fn new(kind: &str, options: JsValue) -> Result<Experiment, JsValue> {
         let k = Kind::parse(kind).map_err(js_err)?;
         let opts: Options = if options.is_undefined() || options.is_null() {
             Options::default()
@@ -347,7 +357,7 @@ impl Experiment {
     /// The sweep's no-avoidance baselines (`Plan::baselines`), flown once for every unit: per
     /// mission and seed the time (NaN when it did not complete) and the conflicts. Empty for the
     /// tables.
-    pub fn baselines(&self) -> Result<Vec<f64>, JsError> {
+    pub fn baselines(&self) -> Result<Vec<f64>, JsValue> {
         let mut out = Vec::new();
         for b in self.plan.baselines().map_err(js_err)?.iter().flatten() {
             out.extend([b.time_s.unwrap_or(f64::NAN), b.conflicts as f64]);
@@ -358,7 +368,7 @@ impl Experiment {
     /// Flies units `from..to` (one thread: a worker has no others) against `baselines` from
     /// [`Experiment::baselines`]; returns the part, `{items, csv, keys}`.
     #[wasm_bindgen(js_name = runUnits)]
-    pub fn run_units(&self, from: u32, to: u32, baselines: Vec<f64>) -> Result<JsValue, JsError> {
+    pub fn run_units(&self, from: u32, to: u32, baselines: Vec<f64>) -> Result<JsValue, JsValue> {
         let mut flat = Vec::new();
         for b in baselines.chunks_exact(2) {
             if let [t, c] = *b {
@@ -401,7 +411,7 @@ impl Experiment {
     /// The result from every unit's part, in unit order (`Plan::assemble`): `{output, order}`,
     /// the command line's `--json` object (a sweep ranked) and where each of the parts' results
     /// went, by its place among them all (the runs CSV follows that order).
-    pub fn assemble(&self, parts: Vec<JsValue>, wall_time_s: f64) -> Result<JsValue, JsError> {
+    pub fn assemble(&self, parts: Vec<JsValue>, wall_time_s: f64) -> Result<JsValue, JsValue> {
         let all = js_sys::Array::new();
         let mut sent: Vec<Part<Sent, Sent, Sent>> = Vec::with_capacity(parts.len());
         for part in &parts {
@@ -445,7 +455,7 @@ impl Experiment {
 /// `dffp run --trajectory`'s CSV for a `dffp.run` request, one row every `every_s` (header
 /// included; the page joins the panes' files under one header), as UTF-8 bytes.
 #[wasm_bindgen(js_name = trajectoryCsv)]
-pub fn trajectory_csv(request: JsValue, every_s: f64) -> Result<Vec<u8>, JsError> {
+pub fn trajectory_csv(request: JsValue, every_s: f64) -> Result<Vec<u8>, JsValue> {
     let r = parse_request(&json_text(&request, "run")?)
         .and_then(|q| q.resolve())
         .map_err(js_err)?;
@@ -464,7 +474,7 @@ pub struct Sim {
     buf: Vec<f64>,
 }
 
-fn tick_from(v: f64) -> Result<u64, JsError> {
+fn tick_from(v: f64) -> Result<u64, JsValue> {
     // 9e15 is below 2^53: every whole number up to it is exact.
     if (0.0..=9.0e15).contains(&v) && v.fract() == 0.0 {
         Ok(v as u64)
@@ -489,7 +499,7 @@ impl Sim {
         params: JsValue,
         seed: f64,
         drones: Option<u32>,
-    ) -> Result<Sim, JsError> {
+    ) -> Result<Sim, JsValue> {
         let source: ScenarioSource = from_js(scenario, "scenario")?;
         let params = params_from(params)?;
         let seed = seed_from(Some(seed))?;
@@ -528,7 +538,7 @@ impl Sim {
 
     /// Goes to physics step `tick` of the recorded run (replaying it; past the furthest step
     /// recorded, the run goes on until then or its end). Returns the step reached.
-    pub fn seek(&mut self, tick: f64) -> Result<f64, JsError> {
+    pub fn seek(&mut self, tick: f64) -> Result<f64, JsValue> {
         Ok(self.run.seek(tick_from(tick)?) as f64)
     }
 
@@ -545,7 +555,7 @@ impl Sim {
     /// Drone `i`'s last control step taken apart, as a flat record (`INSPECT_HEAD`, then
     /// `INSPECT_ROW` per obstacle, in the generated types; www/src/model/inspect.ts rebuilds the
     /// `Inspection` object), or an empty array when it has none to show.
-    pub fn inspect(&mut self, i: u32) -> Result<Vec<f64>, JsError> {
+    pub fn inspect(&mut self, i: u32) -> Result<Vec<f64>, JsValue> {
         self.run
             .world_mut()
             .inspect_flat(i as usize)
@@ -601,13 +611,13 @@ impl Sim {
     }
 
     /// Holds drone `i` at (x, y) m, at its altitude (the drag in the plan view).
-    pub fn hold(&mut self, i: u32, x: f64, y: f64) -> Result<(), JsError> {
+    pub fn hold(&mut self, i: u32, x: f64, y: f64) -> Result<(), JsValue> {
         self.run.hold(i as usize, x, y).map_err(js_err)
     }
 
     /// Holds drone `i` at (x, y, z) m (the drag in the side view sets the altitude too).
     #[wasm_bindgen(js_name = holdAt)]
-    pub fn hold_at(&mut self, i: u32, x: f64, y: f64, z: f64) -> Result<(), JsError> {
+    pub fn hold_at(&mut self, i: u32, x: f64, y: f64, z: f64) -> Result<(), JsValue> {
         self.run.hold_at(i as usize, x, y, z).map_err(js_err)
     }
 
@@ -618,7 +628,7 @@ impl Sim {
 
     /// New parameters, live.
     #[wasm_bindgen(js_name = setParams)]
-    pub fn set_params(&mut self, params: JsValue) -> Result<(), JsError> {
+    pub fn set_params(&mut self, params: JsValue) -> Result<(), JsValue> {
         let p = params_from(params)?;
         self.run.set_params(&p).map_err(js_err)
     }

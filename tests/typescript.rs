@@ -10,6 +10,7 @@
     clippy::indexing_slicing
 )]
 
+use dffp::error::Problem;
 use dffp::experiments::grid::{Axis, GridSpec, Range, GRID_FORMAT, MAX_AXIS_VALUES};
 use dffp::experiments::headline::{thesis_figures, ThesisFigures};
 use dffp::experiments::plan::{Kind, Output, PlanSize, MAX_SIZES};
@@ -100,6 +101,7 @@ fn generated() -> String {
         decl::<VirtualLimits>(&cfg),
         decl::<SweepStats>(&cfg),
         decl::<Summary>(&cfg),
+        decl::<Problem>(&cfg),
         decl::<CellSummary>(&cfg),
         decl::<CellStats>(&cfg),
         decl::<SeededResult>(&cfg),

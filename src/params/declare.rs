@@ -13,7 +13,7 @@
 //! What the page runs is plain code, a match and a list of calls as it was when written by
 //! hand: no table is walked at run time, so the WebAssembly does not grow.
 
-use crate::error::{Error, Result};
+use crate::error::{Error, Problem, Result};
 
 /// Where a parameter is stored, as the lookup by section and field finds it.
 pub(super) enum Slot<'a> {
@@ -111,8 +111,9 @@ pub(super) const fn number_paths<const N: usize>(all: &[Declared]) -> [&'static 
 /// Checks that `v` lies above the parameter `other`, whose value is `bound`.
 pub(super) fn above(field: &str, v: f64, other: &str, bound: f64) -> Result<f64> {
     if v <= bound {
-        return Err(Error::field(
+        return Err(Error::checked(
             field,
+            Problem::NotAbove,
             format!("must be above {other} = {bound} (got {v})"),
         ));
     }

@@ -5,13 +5,13 @@ import { expect, type Page, test } from '@playwright/test';
 import { en, type Msg } from '../src/i18n/en';
 import { es, esCore } from '../src/i18n/es';
 import { SCENARIOS, SLIDERS } from '../src/generated/core';
-import { TEXTS, UI } from '../src/teaching/lesson-texts';
+import { LESSON_TEXTS } from '../src/teaching/lesson-texts';
 import { open } from './helpers';
 
 /** The lessons' fixed English words (titles, choices, buttons). */
 const englishLessonTexts = () => [
-  ...Object.values(UI).filter((v): v is string => typeof v === 'string'),
-  ...Object.values(TEXTS).flatMap((l) => [l.title, l.tryThis, ...Object.values(l.choices ?? {})]),
+  ...Object.values(LESSON_TEXTS.en.ui).filter((v): v is string => typeof v === 'string'),
+  ...Object.values(LESSON_TEXTS.en.texts).flatMap((l) => [l.title, l.tryThis, ...Object.values(l.choices ?? {})]),
 ];
 
 const forms = (m: Msg) => (typeof m === 'string' ? [m] : Object.values(m).filter((x): x is string => typeof x === 'string'));
@@ -43,6 +43,18 @@ test('every key of the English catalogue is in the Spanish one, with the same pl
     if (typeof m !== 'string') expect(typeof other !== 'string' && other.other, `the "other" form of ${k}`).toBeTruthy();
     for (const s of forms(other)) expect(s.trim(), `an empty text: ${k}`).not.toBe('');
   }
+});
+
+test('the lessons in Spanish: the same lessons with the same choices, every text written', () => {
+  const { en: a, es: b } = LESSON_TEXTS;
+  expect(Object.keys(b.texts)).toEqual(Object.keys(a.texts));
+  for (const [id, l] of Object.entries(a.texts)) {
+    const o = b.texts[id]!;
+    expect(Object.keys(o.choices ?? {}), `choices of ${id}`).toEqual(Object.keys(l.choices ?? {}));
+    for (const x of [o.title, o.tryThis, ...Object.values(o.choices ?? {})]) expect(x.trim(), id).not.toBe('');
+    expect(o.title, `${id} is translated`).not.toBe(l.title);
+  }
+  expect(Object.keys(b.ui)).toEqual(Object.keys(a.ui));
 });
 
 test("the core's texts the page shows (built-ins' descriptions, parameters' labels) are all in Spanish", () => {
@@ -117,9 +129,11 @@ async function englishLeft(page: Page, state: string, english: string[], values:
           hits.push(`${state} ${where}: "${text.slice(0, 80)}" is an English catalogue text`);
           return;
         }
-        // The command line's own words (`dffp run --csv`) stay English.
-        const words = text.replace(/\bdffp(?: [a-z]+)?|--[\w-]+/g, ' ');
-        for (const w of words.match(/[A-Za-z]{3,}/g) ?? []) {
+        // The command line's own words (`dffp run --csv`) stay English, and a parameter's or a
+        // field's name is its path (metrics.collision_distance_m, depart_s).
+        const words = text.replace(/\bdffp(?: [a-z]+)?|--[\w-]+|\b[a-z]\w*(?:[._]\w+)+/g, ' ');
+        // Whole words in any alphabet ("allá" is not "all").
+        for (const w of words.match(/\p{L}{3,}/gu) ?? []) {
           if (bad.has(w.toLowerCase()) && !ok.test(w)) {
             hits.push(`${state} ${where}: "${w}" in "${text.slice(0, 90)}"`);
             return;
@@ -199,7 +213,8 @@ test('?lang=es: no English text anywhere in the page, in each of its main states
 
   // An error the core found, shown in the page.
   await open(page, '?lang=es&dffp.fr_dist=-5');
-  await expect(page.locator('#error')).toBeVisible();
+  // The core's check, worded from its detail: the field's path, the bound and the value.
+  await expect(page.locator('#error')).toHaveText(`${es['err.share']}`.replace('{e}', 'dffp.fr_dist: debe ser mayor que 0 (se recibió -5)'));
   await scan('an error shown');
   expect(found).toEqual([]);
 });

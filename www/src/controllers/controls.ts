@@ -61,13 +61,24 @@ function decimals(step: number): number {
   return s.includes('.') ? s.split('.')[1]!.length : 0;
 }
 
+/** The sliders that shape what the law's plots draw sit under the plot they change (the polar
+ * pattern's lobe factor and floor, the gamma curve's radii); the others in the parameters panel. */
+const BESIDE_PLOT: Record<string, string> = {
+  'dffp.dir_factor': 'polar-sliders',
+  'dffp.dir_ratio': 'polar-sliders',
+  'ffp.fr_dist': 'gamma-sliders',
+  'ffp.alpha': 'gamma-sliders',
+  'dffp.fr_dist': 'gamma-sliders',
+  'dffp.alpha': 'gamma-sliders',
+};
+
 /** One slider per parameter, each with its numeric read-out; calls `onChange` live. */
 class Sliders {
   #inputs = new Map<string, { input: HTMLInputElement; out: HTMLOutputElement; info: ParamInfo }>();
 
   constructor(list: ParamInfo[], onChange: (path: string, value: number) => void) {
-    const box = byId('sliders');
     for (const info of list) {
+      const box = byId(BESIDE_PLOT[info.path] ?? 'sliders');
       const id = `p-${info.path.replace('.', '-')}`;
       const label = el('label', { for: id, 'data-path': info.path }, paramLabel(info) + (info.unit ? ` (${info.unit})` : ''));
       const input = el('input', { type: 'range', id, min: String(info.min), max: String(info.max), step: String(info.step), 'data-path': info.path });

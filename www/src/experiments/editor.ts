@@ -103,7 +103,7 @@ export class Editor {
     try {
       checked = core.checkScenario(next) as Scenario;
     } catch (e) {
-      showError(`editor: ${errorText(e)}`);
+      showError(t('err.editor', { e: errorText(e) }));
       this.render();
       this.panes.draw();
       return errorText(e);
@@ -141,7 +141,7 @@ export class Editor {
     try {
       s = name === 'ring' ? ring(n) : name === 'crossing' ? crossing() : overtake(n);
     } catch (e) {
-      showError(`editor: ${errorText(e)}`);
+      showError(t('err.editor', { e: errorText(e) }));
       return errorText(e);
     }
     if (!this.draft) this.open();
@@ -217,7 +217,7 @@ export class Editor {
     try {
       download(`${fileStem(this.draft.name)}.json`, scenarioText(this.draft), 'application/json');
     } catch (e) {
-      showError(`editor: ${errorText(e)}`);
+      showError(t('err.editor', { e: errorText(e) }));
     }
   }
 

@@ -125,26 +125,26 @@ function whole(q: URLSearchParams, key: string, lo: number, hi: number): number 
   const raw = q.get(key);
   if (raw === null) return undefined;
   const v = Number(raw);
-  if (raw.trim() === '' || !Number.isInteger(v) || v < lo || v > hi) throw new Error(`${key}: must be a whole number from ${lo} to ${hi} (got "${raw}")`);
+  if (raw.trim() === '' || !Number.isInteger(v) || v < lo || v > hi) throw new Error(t('err.whole', { key, lo, hi: String(hi), got: raw }));
   return v;
 }
 
 async function readLink(search: string): Promise<Link> {
   const q = new URLSearchParams(search);
   for (const k of q.keys()) {
-    if (!KEYS.includes(k) && !PARAM_PATHS.includes(k)) throw new Error(`unknown parameter "${k}"`);
+    if (!KEYS.includes(k) && !PARAM_PATHS.includes(k)) throw new Error(t('err.unknownParam', { k }));
   }
   let params = structuredClone(DEFAULT_PARAMS);
   for (const p of PARAM_PATHS) {
     const raw = q.get(p);
     if (raw === null) continue;
     const v = Number(raw);
-    if (raw.trim() === '' || !Number.isFinite(v)) throw new Error(`${p}: must be a number (got "${raw}")`);
+    if (raw.trim() === '' || !Number.isFinite(v)) throw new Error(t('err.number', { p, got: raw }));
     params = withParam(params, p, v);
   }
   const ardusim = q.get('ardusim');
   if (ardusim !== null) {
-    if (ardusim !== '0' && ardusim !== '1') throw new Error(`ardusim: must be 0 or 1 (got "${ardusim}")`);
+    if (ardusim !== '0' && ardusim !== '1') throw new Error(t('err.ardusim', { got: ardusim }));
     params.ardusim.enabled = ardusim === '1';
   }
   try {
@@ -157,26 +157,26 @@ async function readLink(search: string): Promise<Link> {
   let speed: number | null = null;
   if (speedRaw !== null) {
     speed = Number(speedRaw);
-    if (!(SPEEDS as readonly number[]).includes(speed)) throw new Error(`speed: must be one of ${SPEEDS.join(', ')} (got "${speedRaw}")`);
+    if (!(SPEEDS as readonly number[]).includes(speed)) throw new Error(t('err.speed', { list: SPEEDS.join(', '), got: speedRaw }));
   }
   const tRaw = q.get('t') ?? '0';
-  const t = Number(tRaw);
-  if (tRaw.trim() === '' || !Number.isFinite(t) || t < 0 || t > MAX_T_S) throw new Error(`t: must be a time from 0 to ${MAX_T_S} s (got "${tRaw}")`);
+  const time = Number(tRaw);
+  if (tRaw.trim() === '' || !Number.isFinite(time) || time < 0 || time > MAX_T_S) throw new Error(t('err.t', { max: MAX_T_S, got: tRaw }));
   const sc = q.get('sc');
   let scenario: Link['scenario'];
   if (sc !== null) {
-    if (q.has('scenario') || q.has('drones')) throw new Error('sc: a link holds a scenario name or a compressed scenario, not both');
+    if (q.has('scenario') || q.has('drones')) throw new Error(t('err.scBoth'));
     let text: string;
     try {
       text = await inflate(sc);
     } catch (e) {
-      throw new Error(`sc: not a compressed scenario (${errorText(e)})`);
+      throw new Error(t('err.scCompressed', { e: errorText(e) }));
     }
     let obj: unknown;
     try {
       obj = JSON.parse(text);
     } catch {
-      throw new Error('sc: the scenario is not JSON');
+      throw new Error(t('err.scJson'));
     }
     try {
       scenario = { inline: core.checkScenario(obj) as Scenario };
@@ -187,7 +187,7 @@ async function readLink(search: string): Promise<Link> {
     const drones = whole(q, 'drones', 1, MAX_PAGE_DRONES);
     scenario = { name: q.get('scenario') ?? 'CR90', ...(drones === undefined ? {} : { drones }) };
   }
-  return { params, seed, speed, t, scenario };
+  return { params, seed, speed, t: time, scenario };
 }
 
 /** Steps the lab to `t` s in chunks (the page keeps drawing), then pauses there. */
@@ -210,7 +210,7 @@ export async function applyLink(model: LabModel, clock: Clock, search: string): 
     link = await readLink(search);
   } catch (e) {
     model.loadNamed('CR90');
-    showError(`share link: ${errorText(e)}`);
+    showError(t('err.share', { e: errorText(e) }));
     return;
   }
   // The default first, so that the parameters go in before the linked scenario is built.
@@ -223,7 +223,7 @@ export async function applyLink(model: LabModel, clock: Clock, search: string): 
     model.applyParams(structuredClone(DEFAULT_PARAMS));
     model.setSeed(DEFAULT_SEED);
     model.loadNamed('CR90');
-    showError(`share link: scenario: ${failed}`);
+    showError(t('err.shareScenario', { e: failed }));
     return;
   }
   await seek(model, clock, link.t);

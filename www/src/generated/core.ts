@@ -1207,6 +1207,13 @@ min: number | null,
 max: number | null, };
 
 /**
+ * The kinds of a checked number's error, a stable code for each of the message's fixed
+ * wordings (`must be between {lo} and {hi} (got {v})`), so that a caller can word the same
+ * error in another language from the message's field path and numbers.
+ */
+export type Problem = "not_finite" | "not_positive" | "negative" | "out_of_range" | "not_above" | "no_such_parameter";
+
+/**
  * A cell's figures over its runs (one per seed).
  */
 export type CellSummary = { 

@@ -148,19 +148,22 @@ export const en = {
   'compare.longer': '{b} took {s} s longer than {a} here.',
   // The guide (its numbers are the unattended run's at the thesis's defaults, seed 5)
   'guide.title': '{name}: what to watch',
-  'guide.defaults': "These words describe the thesis's defaults (seed 5, FFP against D-FFP); your settings differ, and the result line below is what they give.",
+  'guide.defaults':
+    "These words describe the thesis's defaults (seed {seed}, FFP against D-FFP), their figures flown by the core; your settings differ, and the result line below is what they give.",
   'guide.CR90':
-    "The tracks cross nearly at right angles (88°). In the D-FFP pane each drone sees the other about 45° off its heading, outside the 15° lobes, so only the omnidirectional floor pushes: at most 4 m/s against a 10 m/s pull. They close in until, 10 m apart at 27.2 s, uav2 turns onto uav1 and its lobe pushes hard; they pass 8.0 m apart, inside the 10 m collision distance. FFP pushes in every direction from 120 m away: both swerve wide, for 42 s.",
+    'The tracks cross nearly at right angles ({cross}°). In the D-FFP pane each drone sees the other about {bearing}° off its heading, outside the {hw}° lobes, so only the omnidirectional floor pushes: at most {floorPush} m/s against a {pull} m/s pull. They close in until, {lobeD} m apart at {lobeT} s, a lobe catches the other drone and pushes hard; they pass {min1} m apart, {inside1} the {cd} m collision distance. FFP pushes in every direction from {reach0} m away: both swerve wide, for {over0} s.',
   'guide.SD45':
-    "Same direction: the tracks cross at 47° (the thesis's 45°, as ArduSim's mission files draw it). The drones converge from the side, outside each other's lobes, and the floor's gentle push starts steering them apart early; uav2's lobe only touches uav1 at 25 m (33.6 s). D-FFP passes 23.6 m apart for 6.5 s of detour; FFP keeps 100 m and takes 26 s more.",
+    "Same direction: the tracks cross at {cross}° (the thesis's {named}°, as ArduSim's mission files draw it). The drones converge from the side, outside each other's lobes, and the floor's gentle push starts steering them apart early; a lobe only catches the other drone at {lobeD} m ({lobeT} s). D-FFP passes {min1} m apart for {over1} s of detour; FFP keeps {min0} m and takes {over0} s more.",
   'guide.OD45':
-    "Opposite directions: headings 133° apart (the thesis's 45° off head-on, as ArduSim's mission files draw it), so the drones come at each other obliquely. At 22.5 s uav2 has uav1 12° off its nose, inside its own lobe, at 25 m: the push turns it away. Closest 13.5 m at 24.3 s. FFP starts pushing 120 m out and keeps 84 m, for 22 s.",
+    "Opposite directions: headings {cross}° apart (the thesis's {named}° off head-on, as ArduSim's mission files draw it), so the drones come at each other obliquely. At {lobeT} s one drone has the other within {hw}° of its nose, inside its own lobe, at {lobeD} m: the push turns it away. Closest {closeD} m at {closeT} s. FFP starts pushing {reach0} m out and keeps {min0} m, for {over0} s.",
   'guide.HO':
-    'Head-on on one line. At 17.2 s, 99 m apart, each drone has the other dead ahead in its own lobe; by 46 m the push (up to 20 m/s) beats the 10 m/s pull and both brake and back away. The command reverses, the yaw follows it, each drone turns round and its lobe swings off the other: only the 4 m/s floor is left, and they creep together to 7.1 m (29.1 s), slipping past in altitude. FFP holds 77 m but takes 47 s longer.',
+    'Head-on on one line. At {lobeT} s, {lobeD} m apart, each drone has the other dead ahead in its own lobe; by {beat} m the push (up to {maxPush} m/s) beats the {pull} m/s pull and both brake and back away. The command reverses, the yaw follows it, each drone turns round and its lobe swings off the other: only the {floorPush} m/s floor is left, and they creep together to {closeD} m ({closeT} s), slipping past in altitude. FFP holds {min0} m but takes {over0} s longer.',
   'guide.TO':
-    'Takeover: uav2 starts 179 m behind uav1 on the same track and ends 16 m short of its end. uav1 reaches its end first and lands; uav2 comes up behind it. Its own lobe catches uav1 at 97 m (142.1 s): it slows and stays 56.6 m back. FFP turns it aside instead and keeps 98 m, for 23 s.',
+    'Takeover: uav2 starts {behind} m behind uav1 on the same track and ends {short} m short of its end. uav1 reaches its end first and lands; uav2 comes up behind it. Its own lobe catches uav1 at {lobeD} m ({lobeT} s): it slows and stays {min1} m back. FFP turns it aside instead and keeps {min0} m, for {over0} s.',
   'guide.3D':
-    'Only uav1 avoids; up1, down2 and up3 sit on its track and climb, descend and climb by 40 m as it comes. Watch the side view: D-FFP may push uav1 up or down, but only between its virtual floor and ceiling, 10 m either side of its 30 m cruise (the z reduction scales the vertical push down near them). It rises toward 40 m while up1 is still low, sinks to its 20 m floor to pass under up1 once that has climbed, rises back to the ceiling over the descending down2 (closest, 21.1 m at 59.9 s) and sinks again under up3. FFP pushes only sideways: its uav1 stops 100 m behind up1, dead on its track where the push has no sideways part, and hovers there for a minute: 84 s late. The thesis (figure 5.8) shows the same wave between 20 and 40 m.',
+    'Only uav1 avoids; up1, down2 and up3 sit on its track and climb, descend and climb by {climb} m as it comes. Watch the side view: D-FFP may push uav1 up or down, but only between its virtual floor and ceiling, {margin} m either side of its {cruise} m cruise (the z reduction scales the vertical push down near them). It rises toward {ceiling} m while up1 is still low, sinks to its {floor} m floor to pass under up1 once that has climbed, rises back to the ceiling over the descending down2 (closest, {closeD} m at {closeT} s) and sinks again under up3. FFP pushes only sideways: its uav1 stops behind up1, dead on its track where the push has no sideways part, and hovers there: {over0} s late. The thesis (figure 5.8) shows the same wave between its floor and ceiling.',
+  'guide.inside': 'inside',
+  'guide.outside': 'outside',
   'try.setting': '{name} {v}',
   'try.plain': 'Try it: {setting}',
   'try.gives': 'Try it: {setting}: D-FFP keeps {min} m, for {over} s (restarts the run)',
@@ -197,7 +200,7 @@ export const en = {
   'term.overhead': 'Overhead',
   'def.overhead': 'Time overhead: the mission time less that of the same mission flown with no avoidance (the baseline), s; "≥" while it flies.',
   'term.st': 'ST',
-  'def.st': 'ST (the thesis\'s "sobrecoste temporal"): the time overhead, s, the mission time less the no-avoidance baseline\'s.',
+  'def.st': 'ST (the thesis\'s "sobrecarga de tiempo"): the time overhead, s, the mission time less the no-avoidance baseline\'s.',
   'term.minsep': 'Min separation',
   'def.minsep': 'The smallest 3-D distance between any two drones so far, m, on their true positions (not the beacons).',
   'term.collisions': 'Possible collisions',
@@ -552,6 +555,34 @@ export const en = {
   'ed.desc.ring': '{n} drones on a {r} m circle swap places with the one opposite.',
   'ed.desc.crossing': 'Four drones from north, east, south and west fly to the opposite side.',
   'ed.desc.overtake': 'A stream of {n} drones overtakes a slow drone (half speed) that does not avoid.',
+  // Errors: the core's checks worded in the page, and the page's own
+  'coreErr.not_finite': '{field}: must be a finite number (got {got})',
+  'coreErr.not_positive': '{field}: must be greater than 0 (got {got})',
+  'coreErr.negative': '{field}: must be 0 or more (got {got})',
+  'coreErr.out_of_range': '{field}: must be between {lo} and {hi} (got {got})',
+  'coreErr.not_above': '{field}: must be above {other} = {bound} (got {got})',
+  'coreErr.no_such_parameter': '{field}: no such parameter',
+  'err.share': 'share link: {e}',
+  'err.shareScenario': 'share link: scenario: {e}',
+  'err.whole': '{key}: must be a whole number from {lo} to {hi} (got "{got}")',
+  'err.unknownParam': 'unknown parameter "{k}"',
+  'err.number': '{p}: must be a number (got "{got}")',
+  'err.ardusim': 'ardusim: must be 0 or 1 (got "{got}")',
+  'err.speed': 'speed: must be one of {list} (got "{got}")',
+  'err.t': 't: must be a time from 0 to {max} s (got "{got}")',
+  'err.scBoth': 'sc: a link holds a scenario name or a compressed scenario, not both',
+  'err.scCompressed': 'sc: not a compressed scenario ({e})',
+  'err.scJson': 'sc: the scenario is not JSON',
+  'err.url': 'URL parameter {key}: {e}',
+  'err.urlProtocols': 'URL parameter protocols: must be two of {list}, comma-separated (got "{got}")',
+  'err.urlWhole': 'URL parameter {key}: must be a whole number from {lo} to {hi} (got "{got}")',
+  'err.urlSpeed': 'URL parameter speed: must be one of {list} (got "{got}")',
+  'err.tooLarge': '{name}: too large to be a scenario ({n} bytes)',
+  'err.kml': 'not valid KML: {e}',
+  'err.kmlXml': 'the XML does not parse',
+  'err.editor': 'editor: {e}',
+  'err.baseline': 'baseline: {e}',
+  'label.stalled': 'stalled',
 } satisfies Record<string, Msg>;
 
 /** A message's key. */

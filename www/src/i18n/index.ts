@@ -29,7 +29,7 @@ const isLang = (s: string | null | undefined): s is Lang => s === 'en' || s === 
 
 /** `?lang=`, then the stored choice, then the first of the browser's languages the page speaks. */
 function detect(): Lang {
-  const g = globalThis as { location?: { search: string }; navigator?: { languages?: readonly string[] }; localStorage?: Storage };
+  const g = globalThis as { location?: { search: string }; navigator?: { languages?: readonly string[] }; localStorage?: { getItem(key: string): string | null } };
   const asked = new URLSearchParams(g.location?.search ?? '').get('lang');
   if (isLang(asked)) return asked;
   try {
@@ -92,4 +92,9 @@ export function num(v: number | null | undefined, decimals: number): string {
   if (typeof v !== 'number' || !Number.isFinite(v)) return '—';
   const s = (Object.is(v, -0) ? 0 : v).toFixed(decimals);
   return decimalSign === '.' ? s : s.replace('.', decimalSign);
+}
+
+/** A number as the core wrote it in a message ("-5", "1.5", "NaN"), with the page's decimal sign. */
+export function numText(s: string): string {
+  return decimalSign !== '.' && /^-?\d+\.\d+(e-?\d+)?$/.test(s) ? s.replace('.', decimalSign) : s;
 }

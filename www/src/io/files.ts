@@ -2,6 +2,7 @@
 // `.kml` through the browser's XML parser and the core's projection, `.json` through the core's
 // own `dffp-scenario/1` reader, exactly as `dffp run --scenario FILE` reads them.
 
+import { t } from '../i18n';
 import { core } from '../core';
 import { errorText } from '../model/errors';
 import type { Scenario } from '../types';
@@ -23,6 +24,6 @@ export function scenarioFromText(fileName: string, text: string): Scenario {
 
 /** Reads a File the user picked or dropped. */
 export async function scenarioFromFile(file: File): Promise<Scenario> {
-  if (file.size > 50_000_000) throw new Error(`${file.name}: too large to be a scenario (${file.size} bytes)`);
+  if (file.size > 50_000_000) throw new Error(t('err.tooLarge', { name: file.name, n: file.size }));
   return scenarioFromText(file.name, await file.text());
 }

@@ -4,6 +4,8 @@
 // native reader's (src/scenario/kml_reader.rs): a Placemark's `<name>` is its direct child, its
 // route is the first LineString's first `<coordinates>`; names match in any namespace.
 
+import { t } from '../i18n';
+
 export interface Placemark {
   name: string | null;
   coordinates: string | null;
@@ -23,7 +25,7 @@ export function readPlacemarks(text: string): Placemark[] {
   const err = doc.getElementsByTagName('parsererror')[0];
   if (err) {
     const detail = (err.textContent ?? '').replace(/\s+/g, ' ').trim().split('Below is')[0]!.trim();
-    throw new Error(`not valid KML: ${detail || 'the XML does not parse'}`);
+    throw new Error(t('err.kml', { e: detail || t('err.kmlXml') }));
   }
   const root = doc.documentElement;
   // The outermost Placemarks only, as the native reader (a Placemark inside one is part of it).

@@ -2,6 +2,7 @@
 // `&protocols=dffp,sdffp` (left, right), `&fuzz`.
 // Bad values show a message naming the parameter, and the page loads CR90.
 
+import { t } from '../i18n';
 import { SPEEDS, type Clock } from '../model/clock';
 import { errorText } from '../model/errors';
 import type { LabModel } from '../model/lab';
@@ -18,7 +19,7 @@ function protocols(q: URLSearchParams): Protocol[] | undefined {
   if (raw === null) return undefined;
   const list = raw.split(',').map((s) => s.trim().toLowerCase());
   if (list.length !== 2 || !list.every((p) => (PROTOCOLS as readonly string[]).includes(p))) {
-    throw new Error(`URL parameter protocols: must be two of ${PROTOCOLS.join(', ')}, comma-separated (got "${raw}")`);
+    throw new Error(t('err.urlProtocols', { list: PROTOCOLS.join(', '), got: raw }));
   }
   return list as Protocol[];
 }
@@ -28,7 +29,7 @@ function whole(q: URLSearchParams, key: string, lo: number, hi: number): number 
   if (raw === null) return undefined;
   const v = Number(raw);
   if (raw.trim() === '' || !Number.isInteger(v) || v < lo || v > hi) {
-    throw new Error(`URL parameter ${key}: must be a whole number from ${lo} to ${hi} (got "${raw}")`);
+    throw new Error(t('err.urlWhole', { key, lo, hi: String(hi), got: raw }));
   }
   return v;
 }
@@ -54,14 +55,14 @@ export function applyUrl(model: LabModel, clock: Clock, search: string, lessons?
     if (speed !== null) {
       const v = Number(speed);
       if (!(SPEEDS as readonly number[]).includes(v)) {
-        throw new Error(`URL parameter speed: must be one of ${SPEEDS.join(', ')} (got "${speed}")`);
+        throw new Error(t('err.urlSpeed', { list: SPEEDS.join(', '), got: speed }));
       }
       clock.setSpeed(v);
     }
     const failed = model.loadNamed(name, drones, seed);
     if (failed !== null) {
       model.loadNamed('CR90');
-      showError(`URL parameter scenario: ${failed}`);
+      showError(t('err.url', { key: 'scenario', e: failed }));
     }
   } catch (e) {
     model.loadNamed('CR90');

@@ -5,6 +5,7 @@
 // dragged through fifty values while a 1,000-drone baseline flies queues one more flight, for the
 // last value, not fifty. A flight that fails is reported with one line (`report`).
 
+import { t } from '../i18n';
 import { errorText } from '../model/errors';
 import type { LabModel } from '../model/lab';
 import { baselineKey } from '../model/params';
@@ -58,7 +59,7 @@ export class Baselines {
       // Cancelled by a load, which has already started the new lab's own flight.
       if (e instanceof Cancelled) return;
       this.#busy = false;
-      this.#report(`baseline: ${errorText(e)}`);
+      this.#report(t('err.baseline', { e: errorText(e) }));
     });
   }
 

@@ -1,6 +1,7 @@
 // The guided scenarios: for each built-in, what to watch for (written from this model's
-// behaviour, with its numbers at the thesis's defaults and seed 5), the key moments to jump to,
-// and the result line, ours beside the thesis's. Our figures come from a worker flying the run
+// behaviour at the thesis's defaults, every figure in it flown by the core at those defaults:
+// the runs, their key moments, the law and the scenario's geometry), the key moments to jump
+// to, and the result line, ours beside the thesis's. Our figures come from a worker flying the run
 // (`dffp.run`, the command line's numbers); the thesis's from the core's copy of table 5.1,
 // written into the generated types.
 
@@ -12,7 +13,9 @@ import { withParam } from '../model/params';
 import type { Pool } from '../services/pool';
 import { type Key, num, t } from '../i18n';
 import { paramLabel } from '../controllers/controls';
-import { DEFAULT_PARAMS, DEFAULT_SEED, type Params, SLIDERS, THESIS_TABLE_5_1, type RunReport } from '../types';
+import { core } from '../core';
+import { DEFAULT_PARAMS, DEFAULT_SEED, type Params, type Scenario, SLIDERS, THESIS_TABLE_5_1, type RunReport } from '../types';
+import { decodeCurves } from '../view/law-plots';
 import { byId, el } from '../view/dom';
 import { shortName } from '../view/names';
 import type { Panes } from '../view/panes';
@@ -20,7 +23,8 @@ import { figures, whyNote } from './thesis';
 
 interface Guide {
   /** What to watch for: the message `guide.NAME`, written from the unattended run at the
-   * thesis's defaults and seed 5 (and said to be so when the settings differ). */
+   * thesis's defaults and seed (and said to be so when the settings differ), its figures
+   * filled in by `defaultFacts`. */
   text: Key;
   /** Which moment to offer first. */
   first: 'lobe' | 'closest';
@@ -44,6 +48,58 @@ function atDefaults(model: LabModel): boolean {
 }
 
 
+const DEG = 180 / Math.PI;
+
+/** The guide's figures, as words: everything the texts quote, flown at the thesis's defaults. */
+type Facts = Record<string, string>;
+
+/** A scenario's geometry, as the guides quote it: the angle between the first two drones'
+ * first legs, how far the second starts behind the first and ends short of it, and the 3-D
+ * case's climb and cruise. */
+function geometry(s: Scenario): Facts {
+  const [a, b] = s.drones;
+  const out: Facts = {};
+  if (!a || !b) return out;
+  const leg = (d: typeof a) => [d.route[1]![0] - d.route[0]![0], d.route[1]![1] - d.route[0]![1]] as const;
+  const [u, v] = [leg(a), leg(b)];
+  const cos = (u[0] * v[0] + u[1] * v[1]) / (Math.hypot(...u) * Math.hypot(...v));
+  const cross = Math.acos(Math.max(-1, Math.min(1, cos))) * DEG;
+  out.cross = num(cross, 0);
+  // Two drones reaching the crossing together see each other this far off their headings.
+  out.bearing = num((180 - cross) / 2, 0);
+  const apart = (p: readonly number[], q: readonly number[]) => Math.hypot(p[0]! - q[0]!, p[1]! - q[1]!);
+  out.behind = num(apart(a.route[0]!, b.route[0]!), 0);
+  out.short = num(apart(a.route.at(-1)!, b.route.at(-1)!), 0);
+  const zs = b.route.map((p) => p[2]);
+  out.climb = num(Math.max(...zs) - Math.min(...zs), 0);
+  out.cruiseZ = String(a.route[0]![2]);
+  // The number in the thesis's name (SD45: 45).
+  out.named = s.name.replace(/\D/g, '');
+  return out;
+}
+
+/** The figures of the law at `p`: the lobe's half-width, the pushes and the pull, FFP's reach,
+ * and the distance inside which D-FFP's full push beats the pull. */
+function lawFacts(p: Params): Facts {
+  const c = decodeCurves(core.lawCurves(p, 401));
+  const { max_speed: pull, repulsion_gain: gain } = p.control;
+  // The push in the lobe is gamma * gain * max speed: it beats the pull where gamma * gain >= 1.
+  let beat = 0;
+  c.distance.forEach((d, k) => {
+    if ((c.dffpGamma[k] ?? 0) * gain >= 1) beat = d;
+  });
+  return {
+    hw: num(c.halfWidth * DEG, 0),
+    floorPush: num(c.floor * gain * pull, 0),
+    maxPush: num(gain * pull, 0),
+    pull: num(pull, 0),
+    reach0: num(c.reach[0], Number.isInteger(c.reach[0]) ? 0 : 1),
+    beat: num(beat, 0),
+    cd: num(p.metrics.collision_distance_m, 0),
+    margin: num(p.dffp.limit_margin, 0),
+  };
+}
+
 export class GuidePanel {
   readonly #model: LabModel;
   readonly #panes: Panes;
@@ -62,6 +118,8 @@ export class GuidePanel {
   #forGen = -1;
   /** The result line's runs wait this long after the last change of a slider, ms. */
   #timer: number | undefined;
+  /** The guide's figures at the thesis's defaults, by scenario (flown once each). */
+  readonly #facts = new Map<string, Promise<Facts>>();
 
   constructor(model: LabModel, clock: Clock, panes: Panes, pool: Pool) {
     this.#model = model;
@@ -130,8 +188,18 @@ export class GuidePanel {
     text.textContent = '';
     this.#tryButton = null;
     if (g) {
-      if (!atDefaults(model)) text.append(el('p', { class: 'guide-defaults' }, t('guide.defaults')));
-      text.append(el('p', {}, t(g.text)));
+      if (!atDefaults(model)) text.append(el('p', { class: 'guide-defaults' }, t('guide.defaults', { seed: DEFAULT_SEED })));
+      const words = el('p', { class: 'guide-words' }, t('result.flying'));
+      text.append(words);
+      const gen = model.generation;
+      this.#defaultFacts().then(
+        (f) => {
+          if (gen === model.generation) words.textContent = t(g.text, f);
+        },
+        (e) => {
+          if (gen === model.generation) words.textContent = t('result.error', { e: errorText(e) });
+        },
+      );
       if (g.tryIt) {
         const { path, value } = g.tryIt;
         const b = el('button', { type: 'button', 'data-try': path });
@@ -157,6 +225,49 @@ export class GuidePanel {
       if (g?.first === 'closest') lobe();
     }
     this.#result();
+  }
+
+  /** What the current guide quotes, at the thesis's defaults: FFP's and D-FFP's runs (from the
+   * workers, as `dffp run`), their key moments, the law and the scenario's geometry. */
+  #defaultFacts(): Promise<Facts> {
+    const model = this.#model;
+    const s = model.lab.scenario;
+    const by = model.lab.by;
+    const key = by ? by.name : JSON.stringify(s);
+    let got = this.#facts.get(key);
+    if (got) return got;
+    const protocols = ['ffp', 'dffp'] as const;
+    const runs = protocols.map(
+      (protocol) => this.#pool.call('run', { request: { scenario: by ? by.name : s, protocol, params: DEFAULT_PARAMS, seed: DEFAULT_SEED } }) as Promise<RunReport>,
+    );
+    got = Promise.all(runs).then(([ffp, dffp]) => {
+      const m = keyMoments(s, by, DEFAULT_PARAMS, DEFAULT_SEED, [...protocols]);
+      const dt = model.lab.dt;
+      const close = m.closest.find((c) => c.pane === 1);
+      const f: Facts = { ...geometry(s), ...lawFacts(DEFAULT_PARAMS) };
+      const cd = DEFAULT_PARAMS.metrics.collision_distance_m;
+      const { floor_min: lo, ceiling_max: hi, limit_margin: margin } = DEFAULT_PARAMS.dffp;
+      const cruise = Number(f.cruiseZ);
+      Object.assign(f, {
+        min0: num(ffp!.min_separation_m, ffp!.min_separation_m !== null && ffp!.min_separation_m >= 50 ? 0 : 1),
+        min1: num(dffp!.min_separation_m, 1),
+        over0: num(ffp!.overhead_s, 0),
+        over1: num(dffp!.overhead_s, 1),
+        inside1: t((dffp!.min_separation_m ?? Infinity) < cd ? 'guide.inside' : 'guide.outside'),
+        lobeD: num(m.lobe?.distance, 0),
+        lobeT: num(m.lobe ? m.lobe.tick * dt : null, 1),
+        closeD: num(close?.distance, 1),
+        closeT: num(close ? close.tick * dt : null, 1),
+        cruise: num(cruise, 0),
+        floor: num(Math.max(lo, cruise - margin), 0),
+        ceiling: num(Math.min(hi, cruise + margin), 0),
+      });
+      return f;
+    });
+    this.#facts.set(key, got);
+    // A failure is not kept: the next showing flies it again.
+    got.catch(() => this.#facts.delete(key));
+    return got;
   }
 
   /** Ours (from a worker) beside the thesis's. */

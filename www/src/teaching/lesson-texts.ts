@@ -1,8 +1,12 @@
-// Every word of the lessons, in one place (English; a catalogue in another language replaces
-// this module's strings one for one). No number is written here: each sentence with a figure is
-// a function of the runs the core flew with the settings in force (`LessonFacts`), so that no
-// text can go stale when a parameter, the core or a setting tried changes.
+// Every word of the lessons, in one place, in English and in Spanish (the same lessons, keys and
+// choices in both: tsc checks the shape, an e2e test the choices). No number is written here:
+// each sentence with a figure is a function of the runs the core flew with the settings in
+// force (`LessonFacts`), so that no text can go stale when a parameter, the core or a setting
+// tried changes. The lessons are prose with figures woven in, so each language has its own
+// functions rather than catalogue entries cut into pieces; the rest of the page's words are in
+// i18n/.
 
+import { type Lang, lang } from '../i18n';
 import { fixed } from '../view/format';
 
 /** What a lesson's texts may quote: read off the core's runs and parameters, never typed. */
@@ -44,7 +48,7 @@ export interface Cause {
 const m = (v: number | null | undefined) => `${fixed(v, 1)} m`;
 const s = (v: number | null | undefined) => `${fixed(v, 1)} s`;
 
-export const UI = {
+const UI_EN = {
   lessons: 'Lessons',
   progress: (done: number, all: number) => `${done} of ${all} done`,
   heading: (k: number, all: number, title: string) => `Lesson ${k} of ${all}: ${title}`,
@@ -68,7 +72,7 @@ export const UI = {
 };
 
 /** The callout's words at the moment, from the step inspected. */
-export function causeText(c: Cause): string {
+function causeEn(c: Cause): string {
   const off = `${fixed(c.offNose, 0)}° off its nose`;
   switch (c.catch) {
     case 'own':
@@ -101,7 +105,7 @@ export interface LessonText {
   tryThis: string;
 }
 
-export const TEXTS: Record<string, LessonText> = {
+const TEXTS_EN = {
   'one-field': {
     title: 'One field',
     intro: (f) =>
@@ -164,4 +168,128 @@ export const TEXTS: Record<string, LessonText> = {
     explain: (f) => `Closest: ${closer(f)}. ${f.names[0]} passes ${inside(f, f.min[0])}; ${f.names[1]} ${inside(f, f.min[1])}.`,
     tryThis: 'ORCA in the right pane',
   },
+} satisfies Record<string, LessonText>;
+
+/** The lessons' buttons and headings, as the English ones (the same keys). */
+type LessonUi = typeof UI_EN;
+
+const UI_ES: LessonUi = {
+  lessons: 'Lecciones',
+  progress: (done: number, all: number) => `${done} de ${all} hechas`,
+  heading: (k: number, all: number, title: string) => `Lección ${k} de ${all}: ${title}`,
+  predict: 'Predice primero',
+  check: 'Comprobar',
+  yourGuess: 'Tu predicción (m)',
+  play: '▶ Reproducir y observar',
+  skip: 'Ir al momento',
+  flying: 'El núcleo está volando las ejecuciones…',
+  answered: (given: string) => `Has dicho: ${given}. Ahora observa.`,
+  right: '¡Correcto!',
+  wrong: 'Esta vez no.',
+  theRun: 'La ejecución',
+  tryThis: 'Prueba esto',
+  next: 'Siguiente lección',
+  close: 'Cerrar las lecciones',
+  done: '✓',
+  again: 'Se ha volado de nuevo la ejecución con este ajuste: predice y después observa.',
+  choices: 'Opciones',
+  badLesson: (id: string, ids: string[]) => `Parámetro de la URL lesson: no hay ninguna lección «${id}» (una de ${ids.join(', ')})`,
 };
+
+function causeEs(c: Cause): string {
+  const off = `a ${fixed(c.offNose, 0)}° de su morro`;
+  switch (c.catch) {
+    case 'own':
+      return `El propio lóbulo de ${c.drone} tiene a ${c.obstacle}, ${off}, oído a ${m(c.distance)}: un empuje fuerte.`;
+    case 'other':
+      return `${c.drone} está en el lóbulo de ${c.obstacle}, oído a ${m(c.distance)}: empuja el campo del otro.`;
+    case 'floor':
+      return `${c.obstacle} está ${off}, fuera del lóbulo de ${c.drone}: solo empuja el débil suelo omnidireccional.`;
+    case 'omni':
+      return `${c.drone} es empujado lejos de ${c.obstacle} en todas las direcciones, oído a ${m(c.distance)}.`;
+    default:
+      return `${c.obstacle} queda fuera del alcance de ${c.drone} aquí, oído a ${m(c.distance)}.`;
+  }
+}
+
+const dentro = (f: LessonFacts, v: number | null | undefined) =>
+  typeof v === 'number' && v < f.cd ? `por debajo de la distancia de colisión de ${f.cd} m` : `por encima de la distancia de colisión de ${f.cd} m`;
+const izq = 'FFP (izquierda)';
+const der = 'D-FFP (derecha)';
+
+const TEXTS_ES: Record<keyof typeof TEXTS_EN, LessonText> = {
+  'one-field': {
+    title: 'Un campo',
+    intro: (f) =>
+      `Un dron pasa junto a un obstáculo que se mantiene quieto en el aire. FFP (izquierda) empuja lejos de todo lo que esté a menos de ${m(f.ffpReach)}, igual en todas las direcciones: un disco. D-FFP (derecha) solo empuja con fuerza dentro de un lóbulo delante del dron (factor del lóbulo ${fixed(f.dirFactor, 1)}) y débilmente en el resto (el suelo omnidireccional, ${fixed(f.dirRatio, 2)}): la gráfica polar junto a los paneles es ese patrón. Arrastra el obstáculo alrededor del dron y observa cómo lo sigue la flecha de repulsión R.`,
+    question: () => '¿En qué panel pasa el dron más cerca del obstáculo?',
+    choices: { left: izq, right: der, same: 'Más o menos igual' },
+    explain: (f) =>
+      `Máximo acercamiento: ${closer(f)}. El obstáculo está fuera de la ruta del dron, así que durante casi toda la pasada queda fuera del lóbulo de D-FFP y solo empuja el suelo; el disco de FFP empuja desde el primer momento en que está a su alcance. Un campo más estrecho cuesta menos rodeo (${f.names[0]} +${s(f.overhead[0])}, ${f.names[1]} +${s(f.overhead[1])}) y pasa más cerca.`,
+    tryThis: 'Ensancha el lóbulo: factor del lóbulo 2',
+  },
+  head: {
+    title: 'De frente (HO)',
+    intro: () => 'Dos drones vuelan el uno hacia el otro sobre la misma línea: una colisión frontal. Predice y después observa: el laboratorio se detiene solo en el máximo acercamiento.',
+    question: () => '¿Qué panel pasa más cerca?',
+    choices: { left: izq, right: der },
+    explain: (f) =>
+      `${closer(f)}. En D-FFP cada dron tiene primero al otro justo delante, en su propio lóbulo: un empuje fuerte frena a los dos y los hace girar. Una vez girados, el lóbulo apunta lejos del otro dron y solo queda el suelo: se van acercando hasta ${m(f.distance)} a los ${s(f.time)}, ${dentro(f, f.distance)}. El disco de FFP empuja en todas las direcciones y nunca le da la espalda al otro, a costa de +${s(f.overhead[0])}.`,
+    tryThis: 'Sube el suelo omnidireccional a 0,30',
+  },
+  lobe: {
+    title: 'La anchura del lóbulo y el suelo',
+    intro: () => 'CR90: dos rutas que se cruzan en ángulo casi recto. Los dos deslizadores junto a la gráfica polar son los dos números de D-FFP que importan: el factor del lóbulo (lo estrecho que es) y el suelo omnidireccional (cuánto empuja fuera del lóbulo).',
+    question: (f) => `Con el factor del lóbulo a ${fixed(f.dirFactor, 1)} y el suelo omnidireccional a ${fixed(f.dirRatio, 2)}, ¿a cuántos metros pasarán los drones de D-FFP?`,
+    explain: (f) =>
+      `D-FFP pasa a ${m(f.min[1])} (${dentro(f, f.min[1])}); FFP mantiene ${m(f.min[0])}. Cada dron ve al otro de lado, fuera del lóbulo, así que solo empuja el suelo hasta el último momento. Ahora mueve los dos deslizadores y busca un ajuste que mantenga ${f.cd} m: la ejecución se vuela de nuevo desde el principio cada vez, y esta línea dice a qué distancia pasa.`,
+    tryThis: 'Suelo omnidireccional 0,25',
+  },
+  crossings: {
+    title: 'Cruces y adelantamiento',
+    intro: (f) => `${f.scenario}: predice qué protocolo paga más y después observa el máximo acercamiento. «Prueba esto» pasa al caso siguiente (SD45, OD45, TO).`,
+    question: (f) => `En ${f.scenario}, ¿qué protocolo añade más tiempo a la misión (sobrecarga de tiempo frente a volar sin evasión)?`,
+    choices: { left: izq, right: der },
+    explain: (f) =>
+      `Sobrecarga de tiempo: ${f.names[0]} +${s(f.overhead[0])}, ${f.names[1]} +${s(f.overhead[1])}; máximo acercamiento ${closer(f)}. FFP empuja desde ${m(f.ffpReach)} en todas las direcciones, así que empieza su rodeo pronto y abierto; D-FFP reacciona a lo que tiene delante.`,
+    tryThis: 'El caso siguiente',
+  },
+  vertical: {
+    title: 'Evasión vertical (3D)',
+    intro: () => 'Solo uav1 evita; los demás suben y bajan cruzando su ruta. La vista lateral bajo cada panel muestra la altitud a lo largo de su ruta, con el suelo y el techo virtuales de D-FFP como una banda: D-FFP puede empujar hacia arriba y hacia abajo, pero solo dentro de ella.',
+    question: () => '¿En qué panel termina uav1 más tarde?',
+    choices: { left: izq, right: der },
+    explain: (f) =>
+      `Sobrecarga de tiempo: ${f.names[0]} +${s(f.overhead[0])}, ${f.names[1]} +${s(f.overhead[1])}. FFP solo empuja hacia los lados: justo delante no hay componente lateral, y uav1 espera. D-FFP pasa por encima y por debajo entre su suelo y su techo virtuales; su máximo acercamiento es ${m(f.distance)} a los ${s(f.time)}.`,
+    tryThis: 'Sube el suelo omnidireccional a 0,5',
+  },
+  crowds: {
+    title: 'Multitudes',
+    intro: (f) => `${f.drones} drones en misiones aleatorias. Los campos anchos de FFP provocan bloqueos; los estrechos de D-FFP dejan que los drones se esquiven, a veces demasiado cerca.`,
+    question: (f) => `Con ${f.drones} drones, ¿qué protocolo tiene más posibles colisiones (parejas a menos de ${f.cd} m)?`,
+    choices: { left: izq, right: der, same: 'Las mismas' },
+    explain: (f) =>
+      `Posibles colisiones: ${f.names[0]} ${f.collisions[0]}, ${f.names[1]} ${f.collisions[1]}; máximo acercamiento ${closer(f)}; sobrecarga de tiempo ${f.names[0]} +${s(f.overhead[0])}, ${f.names[1]} +${s(f.overhead[1])}. El laboratorio se detuvo en la pareja más cercana de ${f.names[f.pane]}, ${m(f.distance)} a los ${s(f.time)}.`,
+    tryThis: 'El doble de drones: 50',
+  },
+  beyond: {
+    title: 'Más allá de la tesis',
+    intro: () => 'De frente es donde D-FFP pierde la separación. SD-FFP (nuestro) añade un núcleo protegido alrededor de cada dron y reacciona a la velocidad de aproximación; ORCA planifica velocidades que se mantienen libres durante unos segundos.',
+    question: (f) => `¿Mantiene ${f.names[1]} la distancia de colisión de ${f.cd} m en el escenario de frente?`,
+    choices: { yes: 'Sí', no: 'No' },
+    explain: (f) => `Máximo acercamiento: ${closer(f)}. ${f.names[0]} pasa ${dentro(f, f.min[0])}; ${f.names[1]}, ${dentro(f, f.min[1])}.`,
+    tryThis: 'ORCA en el panel derecho',
+  },
+};
+
+/** Each language's lesson words (the tests read both). */
+export const LESSON_TEXTS: Record<Lang, { ui: LessonUi; texts: Record<string, LessonText>; cause: (c: Cause) => string }> = {
+  en: { ui: UI_EN, texts: TEXTS_EN, cause: causeEn },
+  es: { ui: UI_ES, texts: TEXTS_ES, cause: causeEs },
+};
+
+/** The page's language's. */
+export const UI: LessonUi = LESSON_TEXTS[lang()].ui;
+export const TEXTS: Record<string, LessonText> = LESSON_TEXTS[lang()].texts;
+/** The callout's words at the moment, from the step inspected. */
+export const causeText = (c: Cause): string => LESSON_TEXTS[lang()].cause(c);

@@ -481,7 +481,7 @@ export class Lessons {
     }
     box.append(q);
     if (s.phase === 'question') return;
-    const given = t.choices && typeof s.given === 'string' ? (t.choices[s.given] ?? s.given) : `${s.given} m`;
+    const given = t.choices && typeof s.given === 'string' ? (t.choices[s.given] ?? s.given) : `${fixed(Number(s.given), 1)} m`;
     if (s.phase === 'watching') {
       box.append(el('p', {}, UI.answered(given)));
       const play = el('button', { type: 'button', class: 'lesson-play' }, UI.play);

@@ -1,14 +1,17 @@
 // Messages to the user: a one-line error under the header (bad input), and the crash screen for
 // the one thing that should never happen, an error inside the core, with a way back.
 
-import { errorText } from '../model/errors';
-import { byId } from './dom';
+import { errorText, untranslated } from '../model/errors';
+import { byId, el } from './dom';
 
-/** Shows a one-line message naming what was wrong (null hides it). */
+/** Shows a one-line message naming what was wrong (null hides it). A part of it that is the
+ * core's English, untranslated, is marked `lang="en"` (a screen reader reads it as English). */
 export function showError(msg: string | null): void {
-  const el = byId('error');
-  el.hidden = msg === null;
-  el.textContent = msg ?? '';
+  const box = byId('error');
+  box.hidden = msg === null;
+  const english = msg === null ? undefined : [...untranslated].find((u) => msg.endsWith(u));
+  if (msg === null || english === undefined) box.textContent = msg ?? '';
+  else box.replaceChildren(msg.slice(0, msg.length - english.length), el('span', { lang: 'en' }, english));
 }
 
 let crashed = false;

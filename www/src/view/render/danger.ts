@@ -15,25 +15,33 @@ export const DANGER = '#b3261e';
  * the line crosses the pane and says little (the read-out still gives the distance). */
 const LINE_WITHIN = 5;
 
-/** Draws the line joining pair `c` (screen places in `spots`) with the distance beside it,
- * while they are within `LINE_WITHIN` collision distances `cd` (m): under the inspector's
- * lines, which say more about the same pair. The distance takes whichever side of the line is
- * clear of the pane's other words (`labels`), and is left out when neither is: the read-out
- * in the corner gives it too. */
-export function drawPairLine(ctx: CanvasRenderingContext2D, c: ClosestPair, spots: Spots, cd: number, lw: number, labels: Labels): void {
+/** Draws the line joining pair `c` (screen places in `spots`) while they are within
+ * `LINE_WITHIN` collision distances `cd` (m): under the inspector's lines, which say more
+ * about the same pair. Its distance is written by `drawPairDistance`, once the drones and the
+ * selection's vector letters have their places. */
+export function drawPairLine(ctx: CanvasRenderingContext2D, c: ClosestPair, spots: Spots, cd: number, lw: number): void {
+  if (c.b < 0 || c.distance > LINE_WITHIN * cd) return;
+  const ax = spots.xs[c.a]!, ay = spots.ys[c.a]!, bx = spots.xs[c.b]!, by = spots.ys[c.b]!;
+  ctx.save();
+  ctx.strokeStyle = c.inside ? DANGER : '#1d1d1b';
+  ctx.lineWidth = (c.inside ? 2.5 : 1.5) * lw;
+  ctx.setLineDash(c.inside ? [] : [4, 4]);
+  ctx.beginPath();
+  ctx.moveTo(ax, ay);
+  ctx.lineTo(bx, by);
+  ctx.stroke();
+  ctx.restore();
+}
+
+/** Writes the distance of pair `c` beside the middle of its line, on whichever side is clear
+ * of the pane's other words and icons (`labels`: the drones, the vector letters), and leaves
+ * it out when neither is: the read-out in the corner gives it too. */
+export function drawPairDistance(ctx: CanvasRenderingContext2D, c: ClosestPair, spots: Spots, cd: number, lw: number, labels: Labels): void {
   const colour = c.inside ? DANGER : '#1d1d1b';
   const text = `${num(c.distance, 1)} m`;
   if (c.b >= 0 && c.distance <= LINE_WITHIN * cd) {
     const ax = spots.xs[c.a]!, ay = spots.ys[c.a]!, bx = spots.xs[c.b]!, by = spots.ys[c.b]!;
     ctx.save();
-    ctx.strokeStyle = colour;
-    ctx.lineWidth = (c.inside ? 2.5 : 1.5) * lw;
-    ctx.setLineDash(c.inside ? [] : [4, 4]);
-    ctx.beginPath();
-    ctx.moveTo(ax, ay);
-    ctx.lineTo(bx, by);
-    ctx.stroke();
-    ctx.setLineDash([]);
     // The distance beside the middle of the line, on a white patch clear of the line.
     const mx = (ax + bx) / 2, my = (ay + by) / 2;
     const len = Math.hypot(bx - ax, by - ay) || 1;

@@ -1,6 +1,7 @@
 // The words in a pane: each drone's name and altitude beside it (placed so that no two cover
 // each other), the scale bar, the time and north.
 
+import { num, t } from '../../i18n';
 import type { FrameState } from '../../model/frame';
 import type { Scenario } from '../../types';
 import type { Camera } from '../camera';
@@ -90,7 +91,7 @@ export function drawDroneLabels(ctx: CanvasRenderingContext2D, f: FrameState, sp
   for (let i = 0; i < n; i++) {
     // A drone off the view has no label (it would pile up at the edge).
     if (f.landed(i) || xs[i]! < 0 || xs[i]! > width || ys[i]! < 0 || ys[i]! > height) continue;
-    labels.place(ctx, `${scenario.drones[i]!.id} ${f.z(i).toFixed(0)} m${f.stalled(i) ? ' stalled' : ''}`, xs[i]!, ys[i]!, 12 * lw, width, height);
+    labels.place(ctx, `${scenario.drones[i]!.id} ${num(f.z(i), 0)} m${f.stalled(i) ? ` ${t('label.stalled')}` : ''}`, xs[i]!, ys[i]!, 12 * lw, width, height);
   }
 }
 

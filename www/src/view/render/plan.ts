@@ -9,7 +9,7 @@ import { FIELD_SECTION, type Params, type Scenario } from '../../types';
 import type { Camera } from '../camera';
 import { Background } from './background';
 import { PER_DRONE_MAX, Spots } from './batch';
-import { drawDanger, drawPairLine } from './danger';
+import { drawDanger, drawPairDistance, drawPairLine } from './danger';
 import { drawDrones } from './drones';
 import { drawFields, type FieldShapes } from './fields';
 import { blockDrones, drawDroneLabels, drawScale, Labels } from './labels';
@@ -57,10 +57,12 @@ export class PlanPainter {
     drawScale(ctx, view, pane.sim.time(), lw, labels);
     this.closest = closestPair(f);
     const cd = params.metrics.collision_distance_m;
-    if (this.closest) drawPairLine(ctx, this.closest, spots, cd, lw, labels);
+    if (this.closest) drawPairLine(ctx, this.closest, spots, cd, lw);
     const small = n > PER_DRONE_MAX;
     if (!small) blockDrones(labels, f, spots, 9 * lw);
     if (sel) drawSelection(ctx, f, view, sel, lw, spots, labels);
+    // After the drones' and the letters' places are taken, so that it covers neither.
+    if (this.closest) drawPairDistance(ctx, this.closest, spots, cd, lw, labels);
     drawDrones(ctx, f, spots, (small ? 6 : 10) * lw, lw);
     // Over the drones, so that one passing the corner does not hide it; before the labels,
     // which keep clear of it.
