@@ -216,6 +216,13 @@ test('?lang=es: no English text anywhere in the page, in each of its main states
   // The core's check, worded from its detail: the field's path, the bound and the value.
   await expect(page.locator('#error')).toHaveText(`${es['err.share']}`.replace('{e}', 'dffp.fr_dist: debe ser mayor que 0 (se recibió -5)'));
   await scan('an error shown');
+  // A range's bounds and the value in the language's decimal sign, the field still its path.
+  await page.evaluate(() => {
+    const p = window.dffp.lab.params();
+    p.dffp.dir_ratio = 1.5;
+    window.dffp.lab.setParams(p);
+  });
+  await expect(page.locator('#error')).toHaveText('params: dffp.dir_ratio: debe estar entre 0 y 1 (se recibió 1,5)');
   expect(found).toEqual([]);
 });
 

@@ -32,9 +32,10 @@ function worded(message: string, kind: Problem): string | null {
   const rest = message.slice(at + 2);
   const vars: Record<string, string> = { field };
   if (kind === 'not_above') vars.other = rest.match(/above (\S+) =/)?.[1] ?? '';
-  const numbers = rest.replace(/above \S+ =/, '').match(/-?(?:\d+(?:\.\d+)?(?:e[+-]?\d+)?|NaN|inf)/g) ?? [];
+  // The wording's own numbers ("greater than 0") come first; the kind's are its last ones.
   const names = NUMBERS[kind];
-  if (numbers.length !== names.length) return null;
+  const numbers = (rest.replace(/above \S+ =/, '').match(/-?(?:\d+(?:\.\d+)?(?:e[+-]?\d+)?|NaN|inf)/g) ?? []).slice(-names.length || Infinity);
+  if (names.length > 0 && numbers.length !== names.length) return null;
   names.forEach((n, k) => {
     vars[n] = numText(numbers[k]!);
   });
