@@ -20,9 +20,13 @@ done
 # the single file's 286,800, plus 2 %: over the 269,300 of the page that explains itself in two
 # languages, the core's 6.3 KB above and 10.6 KB of page for the lessons (their questions and
 # explanations, the danger read-out, the whole-run strip flown ahead, the simple first view)
-# with their controls' words in the English and Spanish catalogues.
+# with their controls' words in the English and Spanish catalogues. 307,200: that budget
+# raised by the 14,519 B measured when every text of the page came to Spanish (the lessons'
+# Spanish, the help, the inspector, the Experiments view and the core's errors worded from the
+# catalogue: 301,359 against 286,840), rounded up to the 100. The WASM stays within its
+# budget with the errors' kinds (182,025).
 wasm_budget=182200
-single_budget=292600
+single_budget=307200
 wasm_gz=$(gzip -9c www/pkg/dffp_bg.wasm | wc -c)
 single_gz=$(gzip -9c www/dist/dffp-lab.html | wc -c)
 printf 'WASM %d B gzipped (budget %d); single file %d B gzipped (budget %d)\n' \
