@@ -7,8 +7,9 @@ use ts_rs::TS;
 /// A user-facing error: one line, naming the file, field or line and what is wrong with it.
 ///
 /// The command line prints it after `error: ` and exits with code 2; the browser throws it as a
-/// JavaScript `Error` with the same message, and with its [`Detail`] when it has one, so that a
-/// page in another language can word it (the message itself stays English, as the CLI's).
+/// JavaScript `Error` with the same message and, for a checked number's error, its [`Problem`]
+/// code, so that a page in another language can word it (the message itself stays English, as
+/// the command line's).
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct Error {
     message: String,

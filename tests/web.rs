@@ -16,9 +16,15 @@ use wasm_bindgen_test::*;
 
 wasm_bindgen_test_configure!(run_in_browser);
 
-fn message(e: wasm_bindgen::JsError) -> String {
-    let v: JsValue = e.into();
-    js_sys::Error::from(v).message().into()
+fn message(e: JsValue) -> String {
+    js_sys::Error::from(e).message().into()
+}
+
+/// The `kind` the core's error carries: a checked number's code, or null.
+fn kind(e: &JsValue) -> Option<String> {
+    js_sys::Reflect::get(e, &JsValue::from_str("kind"))
+        .ok()
+        .and_then(|k| k.as_string())
 }
 
 fn get(obj: &JsValue, key: &str) -> JsValue {
@@ -112,12 +118,16 @@ fn bad_input_throws_the_core_message() {
     );
     let params = js_sys::JSON::parse(r#"{"dffp": {"dir_ratio": 2}}"#).unwrap();
     let e = Sim::new(JsValue::from_str("HO"), "dffp", params, 5.0, None).unwrap_err();
+    // The page words it in its language from this code and the message's numbers.
+    assert_eq!(kind(&e).as_deref(), Some("out_of_range"));
     assert_eq!(
         message(e),
         "params: dffp.dir_ratio: must be between 0 and 1 (got 2)"
     );
     let params = js_sys::JSON::parse(r#"{"dffp": {"alpha": "wide"}}"#).unwrap();
     let e = Sim::new(JsValue::from_str("HO"), "dffp", params, 5.0, None).unwrap_err();
+    // Not a checked number: no kind, the page shows the core's English as it is.
+    assert_eq!(kind(&e), None);
     let m = message(e);
     assert!(m.starts_with("params: dffp.alpha: "), "{m}");
     let bad = js_sys::JSON::parse(r#"{"drones": [{"id": "a", "route": [[0, 0, 40]]}]}"#).unwrap();
