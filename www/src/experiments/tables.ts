@@ -4,6 +4,7 @@
 
 import { type Key, num, t } from '../i18n';
 import { el } from '../view/dom';
+import { shortName } from '../view/names';
 import { termEl } from '../view/terms';
 import { DEFAULT_SEED, THESIS, type CellStats, type Output, type RunReport, type SeededResult, type Summary, type SweepResult, type SweepRow } from '../types';
 
@@ -86,7 +87,7 @@ export function headline(o: Output, cd: number): { means: number[] | null; cut: 
     });
   }
   const cut = means && means[1]! > 0 ? 100 * (1 - means[3]! / means[1]!) : null;
-  return { means, cut, below: fs.filter((f) => f.protocol !== 'none' && f.below).map((f) => `${f.scenario} ${f.protocol}`) };
+  return { means, cut, below: fs.filter((f) => f.protocol !== 'none' && f.below).map((f) => `${f.scenario} ${shortName(f.protocol)}`) };
 }
 
 export interface RowActions {

@@ -68,6 +68,7 @@ const UI_EN = {
   done: '✓',
   again: 'The run was flown again with this setting: predict, then watch.',
   choices: 'Choices',
+  at: (d: string, t: string) => `${d} m at ${t} s.`,
   badLesson: (id: string, ids: string[]) => `URL parameter lesson: no lesson "${id}" (one of ${ids.join(', ')})`,
 };
 
@@ -193,6 +194,7 @@ const UI_ES: LessonUi = {
   done: '✓',
   again: 'Se ha volado de nuevo la ejecución con este ajuste: predice y después observa.',
   choices: 'Opciones',
+  at: (d: string, t: string) => `${d} m a los ${t} s.`,
   badLesson: (id: string, ids: string[]) => `Parámetro de la URL lesson: no hay ninguna lección «${id}» (una de ${ids.join(', ')})`,
 };
 
@@ -204,7 +206,7 @@ function causeEs(c: Cause): string {
     case 'other':
       return `${c.drone} está en el lóbulo de ${c.obstacle}, oído a ${m(c.distance)}: empuja el campo del otro.`;
     case 'floor':
-      return `${c.obstacle} está ${off}, fuera del lóbulo de ${c.drone}: solo empuja el débil suelo omnidireccional.`;
+      return `${c.obstacle} está a ${fixed(c.offNose, 0)}° del morro de ${c.drone}, fuera de su lóbulo: solo empuja el débil suelo omnidireccional.`;
     case 'omni':
       return `${c.drone} es empujado lejos de ${c.obstacle} en todas las direcciones, oído a ${m(c.distance)}.`;
     default:

@@ -407,7 +407,7 @@ export class Lessons {
       const ins = pane.inspect(who, lab.ids);
       const term = ins?.explanation.obstacles.find((t) => t.index === other);
       if (term) c.state.cause = { drone: lab.ids[who]!, obstacle: lab.ids[other]!, catch: term.catch, distance: term.distance, offNose: (term.theta_self * 180) / Math.PI };
-      const text = `${fixed(a.distance, 1)} m at ${fixed(a.tick * lab.dt, 1)} s. ${c.state.cause ? causeText(c.state.cause) : ''}`;
+      const text = `${UI.at(fixed(a.distance, 1), fixed(a.tick * lab.dt, 1))} ${c.state.cause ? causeText(c.state.cause) : ''}`;
       this.#callout = { pane: c.def.pane, tick: a.tick, drone: who, text };
       this.#panes.reveal(c.def.pane, [i, j]);
     }
