@@ -568,6 +568,14 @@ export const es: Record<Key, Msg> = {
   'err.editor': 'editor: {e}',
   'err.baseline': 'referencia: {e}',
   'label.stalled': 'atascado',
+  // Una multitud por encima del límite de la página (view/panes.ts)
+  'crowd.over': '{n} drones: más de los {max} que esta página vuela en directo. Se dibujan con el menor detalle (un punto por dron, sin campos ni etiquetas); puede ir más lento que el tiempo real.',
+  // The field view
+  'show.fieldmap': 'mapa del campo',
+  'show.fieldmap.title': 'Sombrea cada plano con la repulsión que sentiría allí un dron de prueba, calculada por el núcleo con el propio paso de control del protocolo, con isolíneas (m)',
+  'fieldmap.unit': 'repulsión, m/s',
+  'fieldmap.by': 'la que siente {drone} (con su rumbo)',
+  'fieldmap.free': 'con rumbo N a {z} m',
 };
 
 /** Las palabras del núcleo (descripciones de escenarios, nombres de parámetros) en español. */
