@@ -20,9 +20,14 @@ done
 # the single file's 286,800, plus 2 %: over the 269,300 of the page that explains itself in two
 # languages, the core's 6.3 KB above and 10.6 KB of page for the lessons (their questions and
 # explanations, the danger read-out, the whole-run strip flown ahead, the simple first view)
-# with their controls' words in the English and Spanish catalogues.
-wasm_budget=182200
-single_budget=292600
+# with their controls' words in the English and Spanish catalogues. 309,200 and 186,000: the
+# sizes measured once every text of the page came to Spanish (the lessons' Spanish, the help,
+# the inspector, the Experiments view, the core's errors worded from the catalogue: 14,519 B
+# of the single file, measured before the field map and the level of detail; the errors'
+# kinds 1,684 B of the WASM) merged with the field map and the level of detail (the WASM
+# 185,161 by their own measure), 309,191 and 185,968, rounded up to the 100 and the 1,000.
+wasm_budget=186000
+single_budget=309200
 wasm_gz=$(gzip -9c www/pkg/dffp_bg.wasm | wc -c)
 single_gz=$(gzip -9c www/dist/dffp-lab.html | wc -c)
 printf 'WASM %d B gzipped (budget %d); single file %d B gzipped (budget %d)\n' \

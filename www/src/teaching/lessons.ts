@@ -407,7 +407,7 @@ export class Lessons {
       const ins = pane.inspect(who, lab.ids);
       const term = ins?.explanation.obstacles.find((t) => t.index === other);
       if (term) c.state.cause = { drone: lab.ids[who]!, obstacle: lab.ids[other]!, catch: term.catch, distance: term.distance, offNose: (term.theta_self * 180) / Math.PI };
-      const text = `${fixed(a.distance, 1)} m at ${fixed(a.tick * lab.dt, 1)} s. ${c.state.cause ? causeText(c.state.cause) : ''}`;
+      const text = `${UI.at(fixed(a.distance, 1), fixed(a.tick * lab.dt, 1))} ${c.state.cause ? causeText(c.state.cause) : ''}`;
       this.#callout = { pane: c.def.pane, tick: a.tick, drone: who, text };
       this.#panes.reveal(c.def.pane, [i, j]);
     }
@@ -481,12 +481,12 @@ export class Lessons {
     }
     box.append(q);
     if (s.phase === 'question') return;
-    const given = t.choices && typeof s.given === 'string' ? (t.choices[s.given] ?? s.given) : `${s.given} m`;
+    const given = t.choices && typeof s.given === 'string' ? (t.choices[s.given] ?? s.given) : `${fixed(Number(s.given), 1)} m`;
     if (s.phase === 'watching') {
       box.append(el('p', {}, UI.answered(given)));
       const play = el('button', { type: 'button', class: 'lesson-play' }, UI.play);
       play.addEventListener('click', () => this.play());
-      const skip = el('button', { type: 'button' }, UI.skip);
+      const skip = el('button', { type: 'button', class: 'lesson-skip' }, UI.skip);
       skip.addEventListener('click', () => void this.skip());
       box.append(el('div', { class: 'row' }, play, skip));
       return;

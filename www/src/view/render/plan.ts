@@ -10,7 +10,7 @@ import { FIELD_SECTION, MAX_PAGE_DRONES, type Params, type Scenario } from '../.
 import type { Camera } from '../camera';
 import { Background } from './background';
 import { PER_DRONE_MAX, Spots } from './batch';
-import { drawDanger, drawPairLine } from './danger';
+import { drawDanger, drawPairDistance, drawPairLine } from './danger';
 import { drawDots, drawDrones } from './drones';
 import { drawField, drawFields, type FieldShapes } from './fields';
 import { FieldMapLayer } from './fieldmap';
@@ -92,12 +92,15 @@ export const PLAN_LAYERS: readonly PlanLayer[] = [
     name: 'scale',
     draw: (p) => {
       drawScale(p.ctx, p.view, p.pane.sim.time(), p.lw, p.labels);
-      if (p.closest) drawPairLine(p.ctx, p.closest, p.spots, p.params.metrics.collision_distance_m, p.lw, p.labels);
+      if (p.closest) drawPairLine(p.ctx, p.closest, p.spots, p.params.metrics.collision_distance_m, p.lw);
       if (p.detail.labels) blockDrones(p.labels, p.pane.frame, p.spots, 9 * p.lw);
     },
   },
   { name: 'selection', draw: (p) => p.sel && drawSelection(p.ctx, p.pane.frame, p.view, p.sel, p.lw, p.spots, p.labels) },
   { name: 'fieldmap-legend', draw: (p) => p.fieldMap.shot && p.fieldMap.drawLegend(p.ctx, p.view, p.scenario, p.lw, p.labels) },
+  // The closest pair's distance once the drones, the selection's vector letters and the legend
+  // have their places, so that it covers none of them.
+  { name: 'pair-distance', draw: (p) => p.closest && drawPairDistance(p.ctx, p.closest, p.spots, p.params.metrics.collision_distance_m, p.lw, p.labels) },
   { name: 'drones', draw: drawPaneDrones },
   // Over the drones, so that one passing the corner does not hide it; before the labels,
   // which keep clear of it.
