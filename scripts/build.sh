@@ -25,9 +25,11 @@ done
 # the inspector, the Experiments view, the core's errors worded from the catalogue: 14,519 B
 # of the single file, measured before the field map and the level of detail; the errors'
 # kinds 1,684 B of the WASM) merged with the field map and the level of detail (the WASM
-# 185,161 by their own measure), 309,191 and 185,968, rounded up to the 100 and the 1,000.
-wasm_budget=186000
-single_budget=309200
+# 185,161 by their own measure), 309,191 and 185,968. 187,500 and 311,600: with SD-FFP's
+# sequencing of shared waypoints and ends (each beacon carries its sender's next waypoint) the
+# WASM measured 187,428; the single file 309,744 (budget with 0.6 % of room).
+wasm_budget=187500
+single_budget=311600
 wasm_gz=$(gzip -9c www/pkg/dffp_bg.wasm | wc -c)
 single_gz=$(gzip -9c www/dist/dffp-lab.html | wc -c)
 printf 'WASM %d B gzipped (budget %d); single file %d B gzipped (budget %d)\n' \

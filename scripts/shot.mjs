@@ -42,7 +42,9 @@ for (const [tag, w, h, query, projector] of [['1366', 1366, 768, '?scenario=CR90
   await page.waitForFunction(() => document.documentElement.dataset.ready === 'true');
   await page.evaluate(() => window.dffp.lab.jump('closest-1'));
   if (projector) {
-    await page.click('#projector');
+    // The projector switch sits in the toolbar of either view; a click through the DOM works
+    // whichever view the page remembered.
+    await page.evaluate(() => document.getElementById('projector')?.click());
     await page.mouse.move(w / 2, h / 2);
   }
   await page.waitForTimeout(800);

@@ -31,7 +31,10 @@ test('a hidden tab resumes without a jump', async ({ page }) => {
     const lab = window.dffp.lab;
     const real = window.requestAnimationFrame.bind(window);
     const withheld: FrameRequestCallback[] = [];
-    window.requestAnimationFrame = (cb) => (withheld.push(cb), 0);
+    window.requestAnimationFrame = (cb) => {
+      withheld.push(cb);
+      return 0;
+    };
     await new Promise((r) => setTimeout(r, 100));
     const before = lab.time();
     await new Promise((r) => setTimeout(r, 2000));

@@ -75,7 +75,20 @@ export class FieldMapLayer {
     const nx = Math.ceil(view.width / FIELD_CELL_PX), ny = Math.ceil(view.height / FIELD_CELL_PX);
     const cell = FIELD_CELL_PX / view.scale;
     const x0 = view.wx(0), y0 = view.wy(ny * FIELD_CELL_PX);
-    const head = pane.sim.fieldMap(x0, y0, cell, nx, ny, drone, null, null);
+    // A pane laid out with no area (a collapsed view, a window being resized) has nothing to map.
+    if (nx < 1 || ny < 1) {
+      this.shot = null;
+      return;
+    }
+    let head: Float64Array;
+    try {
+      head = pane.sim.fieldMap(x0, y0, cell, nx, ny, drone, null, null);
+    } catch {
+      // The core refuses a grid it cannot map (panned or zoomed past the coordinates it
+      // accepts, more cells than its cap): the pane then shows no field, as over open sky.
+      this.shot = null;
+      return;
+    }
     const values = new Float32Array(wasmMemory().buffer, pane.sim.fieldPtr(), pane.sim.fieldLen());
     const full = params.control.repulsion_gain * params.control.max_speed;
     const heard = [];
