@@ -1,5 +1,5 @@
 import { test, expect, type Page } from '@playwright/test';
-import { cliStep, open, planCanvas } from './helpers';
+import { type Box, cliStep, hit, open, planCanvas } from './helpers';
 
 type Shot = {
   x0: number; y0: number; cell: number; nx: number; ny: number; drone: number | null;
@@ -110,15 +110,6 @@ test('the field map: the core values dffp step gives at every cell sampled, for 
   // Chromium's advice on the test's own pixel reads is not the page's.
   expect(problems.filter((p) => !p.includes('willReadFrequently'))).toEqual([]);
 });
-
-interface Box {
-  x: number;
-  y: number;
-  w: number;
-  h: number;
-  kind: string;
-}
-const hit = (a: Box, b: Box) => a.x < b.x + b.w - 0.5 && b.x < a.x + a.w - 0.5 && a.y < b.y + b.h - 0.5 && b.y < a.y + a.h - 0.5;
 
 test('with the field map on, its legend covers no word and no label covers it, at the key moments of CR90 and RING8 (a drone selected) and with none', async ({ page }) => {
   await open(page, './?scenario=CR90');

@@ -87,3 +87,15 @@ export async function downloadText(page: Page, click: () => Promise<void>): Prom
   const path = await dl.path();
   return { name: dl.suggestedFilename(), text: readFileSync(path, 'utf8') };
 }
+
+/** A word or mark the renderer placed, in canvas px, as `dffp.lab.labelBoxes` reports it. */
+export interface Box {
+  x: number;
+  y: number;
+  w: number;
+  h: number;
+  kind: string;
+}
+
+/** Whether two placed boxes overlap by more than half a pixel each way. */
+export const hit = (a: Box, b: Box) => a.x < b.x + b.w - 0.5 && b.x < a.x + a.w - 0.5 && a.y < b.y + b.h - 0.5 && b.y < a.y + a.h - 0.5;

@@ -4,16 +4,7 @@
 // (the banner is for the lab's own errors); the panes, metrics and closest-pair chart inside
 // the viewport at 1366x768 and 1920x1080 (projector on).
 import { expect, test, type Page } from '@playwright/test';
-import { open } from './helpers';
-
-interface Box {
-  x: number;
-  y: number;
-  w: number;
-  h: number;
-  kind: string;
-}
-const hit = (a: Box, b: Box) => a.x < b.x + b.w - 0.5 && b.x < a.x + a.w - 0.5 && a.y < b.y + b.h - 0.5 && b.y < a.y + a.h - 0.5;
+import { type Box, hit, open } from './helpers';
 
 /** Pairs of boxes that intersect, where one is a placed label or both are words. */
 async function collisions(page: Page): Promise<string[]> {
