@@ -151,7 +151,7 @@ pub fn repulsion(own: &Ownship, target_z: f64, obstacles: &[Obstacle], p: &Param
             total += r;
         }
     }
-    total * (p.control.repulsion_gain * p.control.max_speed)
+    total * super::push_scale(p)
 }
 
 /// One obstacle's D-FFP push before the gain (dimensionless, at most 1 long), given its

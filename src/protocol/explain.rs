@@ -162,7 +162,7 @@ pub fn explain(
     motion: &Motion,
     p: &Params,
 ) -> Explanation {
-    let scale = p.control.repulsion_gain * p.control.max_speed;
+    let scale = super::push_scale(p);
     let mut limits = own.limits;
     let mut reduction = None;
     let mut terms = Vec::with_capacity(obstacles.len());

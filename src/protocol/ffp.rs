@@ -21,7 +21,7 @@ pub fn repulsion(own: &Ownship, obstacles: &[Obstacle], p: &Params) -> DVec3 {
 /// max_speed, or `None` beyond the field (gamma = 0). [`repulsion`] sums exactly these, in order,
 /// and the lab's step inspector (`protocol::explain`) shows them one by one.
 pub fn term(own: &Ownship, o: &Obstacle, p: &Params) -> Option<DVec3> {
-    let scale = p.control.repulsion_gain * p.control.max_speed;
+    let scale = super::push_scale(p);
     let away = own.pos - o.pos;
     let g = gamma(away.length(), p.ffp.fr_dist, p.ffp.alpha);
     if g == 0.0 {

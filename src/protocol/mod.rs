@@ -26,6 +26,13 @@ use std::fmt;
 
 pub use dffp::VirtualLimits;
 
+/// How hard a field strength of 1 pushes, m/s: `repulsion_gain * max_speed` (20 m/s with the
+/// defaults). Every field protocol scales its sum of gamma(d) F(theta) by it, and the page's
+/// field map reads it to scale its colours and iso-lines, so it is written once.
+pub fn push_scale(p: &Params) -> f64 {
+    p.control.repulsion_gain * p.control.max_speed
+}
+
 /// Which avoidance law a cooperating drone flies. Written (JSON, reports, files) as its name,
 /// `none`, `ffp`, `dffp`, `sdffp` or `orca`; read in any case, `d-ffp` and `sd-ffp` too.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, ts_rs::TS)]

@@ -167,7 +167,7 @@ pub fn repulsion(
         }
         resolution += predicted(t, m, escape, protected, p);
     }
-    field * (p.control.repulsion_gain * p.control.max_speed) + resolution
+    field * super::push_scale(p) + resolution
 }
 
 #[cfg(test)]

@@ -40,13 +40,15 @@ pub struct FieldMade {
     pub limits: VirtualLimits,
     /// The obstacles it heard, in sender order.
     pub heard: Vec<Obstacle>,
+    /// How hard a field strength of 1 pushes, m/s ([`crate::protocol::push_scale`]).
+    pub push_scale: f64,
 }
 
 /// The head of [`FieldMade::flat`]'s record; [`row::STRIDE`] numbers per obstacle heard follow.
 pub mod head {
     crate::layout::layout! {
         /// Numbers before the first obstacle row.
-        stride = 5;
+        stride = 6;
         /// The test drone's altitude (m).
         Z = 0;
         /// Its heading (rad).
@@ -57,6 +59,8 @@ pub mod head {
         FLOOR = 3;
         /// D-FFP's virtual ceiling before the step (m).
         CEILING = 4;
+        /// How hard a field strength of 1 pushes (m/s): the map's full push.
+        PUSH_SCALE = 5;
     }
 }
 
@@ -81,6 +85,7 @@ impl FieldMade {
             self.target_z,
             self.limits.floor,
             self.limits.ceiling,
+            self.push_scale,
         ];
         let mut out = head.to_vec();
         for o in &self.heard {
@@ -177,6 +182,7 @@ impl World {
             target_z: test.target_z,
             limits: test.limits,
             heard: obstacles,
+            push_scale: crate::protocol::push_scale(&self.params),
         })
     }
 }

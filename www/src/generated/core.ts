@@ -2113,12 +2113,13 @@ export const INSPECT_ROW = {
 
 /** The head of a field map's flat record, the test drone (src/sim/field_map.rs `head`); `FIELD_ROW.STRIDE` numbers per obstacle it heard follow. */
 export const FIELD_HEAD = {
-  STRIDE: 5,
+  STRIDE: 6,
   Z: 0,
   HEADING: 1,
   TARGET_Z: 2,
   FLOOR: 3,
   CEILING: 4,
+  PUSH_SCALE: 5,
 } as const;
 
 /** One obstacle a field map's test drone heard (src/sim/field_map.rs `row`). */

@@ -6,7 +6,7 @@
 import { wasmMemory } from '../../core';
 import { t } from '../../i18n';
 import type { Pane } from '../../model/sim';
-import { FIELD_HEAD, FIELD_ROW, type Params, type Scenario } from '../../types';
+import { FIELD_HEAD, FIELD_ROW, type Scenario } from '../../types';
 import type { Camera } from '../camera';
 import type { Labels } from './labels';
 import { font, ISO_LEVELS } from './style';
@@ -71,7 +71,7 @@ export class FieldMapLayer {
   /** Has the core map pane `pane`'s field over `view` for drone `drone`'s place (null: a drone
    * outside the scenario), keeping a copy. Before reading the pane's frame: the call may grow
    * the core's memory, which detaches every view into it. */
-  compute(pane: Pane, view: Camera, params: Params, drone: number | null): void {
+  compute(pane: Pane, view: Camera, drone: number | null): void {
     const nx = Math.ceil(view.width / FIELD_CELL_PX), ny = Math.ceil(view.height / FIELD_CELL_PX);
     const cell = FIELD_CELL_PX / view.scale;
     const x0 = view.wx(0), y0 = view.wy(ny * FIELD_CELL_PX);
@@ -90,14 +90,13 @@ export class FieldMapLayer {
       return;
     }
     const values = new Float32Array(wasmMemory().buffer, pane.sim.fieldPtr(), pane.sim.fieldLen());
-    const full = params.control.repulsion_gain * params.control.max_speed;
     const heard = [];
     for (let k = FIELD_HEAD.STRIDE; k + FIELD_ROW.STRIDE <= head.length; k += FIELD_ROW.STRIDE) {
       const p = k + FIELD_ROW.POS;
       heard.push({ pos: [head[p]!, head[p + 1]!, head[p + 2]!] as [number, number, number], heading: head[k + FIELD_ROW.HEADING]! });
     }
     this.shot = {
-      x0, y0, cell, nx, ny, drone, heard, full, legend: null,
+      x0, y0, cell, nx, ny, drone, heard, full: head[FIELD_HEAD.PUSH_SCALE]!, legend: null,
       z: head[FIELD_HEAD.Z]!,
       heading: head[FIELD_HEAD.HEADING]!,
       targetZ: head[FIELD_HEAD.TARGET_Z]!,

@@ -143,7 +143,7 @@ export class PlanPainter {
   draw(ctx: CanvasRenderingContext2D, pane: Pane, scenario: Scenario, view: Camera, params: Params, lobes: FieldShapes, opt: DrawOptions, sel: Selection | null, lod = true): void {
     // The field map first: the core's call may move the memory the frame is read from.
     const key = FIELD_SECTION[pane.protocol];
-    if (opt.fieldMap && key !== null) this.fieldMap.compute(pane, view, params, sel?.drone ?? null);
+    if (opt.fieldMap && key !== null) this.fieldMap.compute(pane, view, sel?.drone ?? null);
     else this.fieldMap.shot = null;
     const f = pane.frame;
     const n = scenario.drones.length;
